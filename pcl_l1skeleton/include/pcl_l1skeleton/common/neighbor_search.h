@@ -1,0 +1,43 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/point_types.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Fixed-radius neighbour queries over a fixed set of points (the input cloud Q).
+ *
+ * The algorithm only needs radius queries from arbitrary positions (the moving samples).
+ * The templated L1MedialSkeleton adapts a user-injected pcl::search::Search to this
+ * interface; the building blocks and their tests use the same interface.
+ * \note Implementations must be safe for concurrent const queries from several threads.
+ */
+class NeighborSearch
+{
+public:
+  virtual ~NeighborSearch() = default;
+
+  /** \brief All points within radius of query (inclusive), in any order.
+   * \param[in] query the query position
+   * \param[in] radius the search radius (> 0)
+   * \param[out] indices indices of the points found (into the searched set)
+   * \param[out] sqr_distances their squared distances to query */
+  virtual void
+  radiusSearch(const Eigen::Vector3d& query,
+               double radius,
+               std::vector<int>& indices,
+               std::vector<double>& sqr_distances) const = 0;
+
+  /** \brief Number of points in the searched set. */
+  virtual std::size_t
+  size() const = 0;
+};
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,84 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief A uniform grid over a point set, for fixed-radius queries.
+ *
+ * Points are bucketed by cell (counting sort, cells in a hash-free dense layout over the
+ * occupied bounding box, or hashed when that box is too large for a dense layout), so a
+ * query visits only the cells within the radius. Used for the sample-to-sample queries of
+ * the contraction, whose points move between iterations and are cheap to re-bucket.
+ * \note Queries are const and safe from several threads at once.
+ */
+class UniformGrid : public NeighborSearch
+{
+public:
+  UniformGrid() = default;
+
+  /** \brief Build the grid over points with the given cell size (> 0). The points are
+   *  copied. Non-finite points are never returned by queries. */
+  void
+  build(const Points& points, double cell_size);
+
+  void
+  radiusSearch(const Eigen::Vector3d& query,
+               double radius,
+               std::vector<int>& indices,
+               std::vector<double>& sqr_distances) const override;
+
+  std::size_t
+  size() const override
+  {
+    return points_.size();
+  }
+
+  /** \brief The k nearest points to query (excluding index skip when skip >= 0), nearest
+   *  first, ties broken by index. Expands the search ring by ring. */
+  void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 int skip,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const;
+
+  double
+  cellSize() const
+  {
+    return cell_;
+  }
+
+private:
+  std::int64_t
+  cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const;
+
+  void
+  visitCells(const Eigen::Vector3d& query,
+             double radius,
+             std::vector<int>& indices,
+             std::vector<double>& sqr_distances) const;
+
+  Points points_;
+  double cell_ = 1.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::int64_t dims_[3] = {0, 0, 0};
+  bool hashed_ = false;
+  // Dense layout: cell_start_[c] .. cell_start_[c+1] index into sorted_.
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<int> sorted_;
+  // Hashed layout (very sparse occupancy): sorted keys with their ranges.
+  std::vector<std::int64_t> keys_;
+  std::vector<std::uint32_t> key_start_;
+};
+
+} // namespace l1skeleton
+} // namespace pcl

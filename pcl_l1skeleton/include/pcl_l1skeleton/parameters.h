@@ -1,0 +1,81 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Attraction weight of the contraction step. */
+enum class AttractionWeight : std::uint8_t
+{
+  L1Median = 0,    //!< alpha = theta(r) / r, the paper's localized L1-median (Eq. 4); default
+  GaussianMean = 1 //!< alpha = theta(r), the Gaussian mean of the authors' program
+};
+
+/** \brief Every parameter of the method, with the defaults of the paper (Table 1).
+ *
+ * Every distance is either derived from the input (h0 from the bounding-box diagonal and
+ * the number of points) or given as a ratio of h0 or h, so that the same defaults work
+ * whatever the units of the input: the user never rescales the cloud.
+ */
+struct Parameters
+{
+  /** \brief mu of Eq. (4): strength of the conditional repulsion, in [0, 0.5). */
+  double mu = 0.35;
+  /** \brief Initial neighbourhood radius h0 in input units; 0 selects the paper's
+   *  h0 = initial_radius_factor * d_bb / cbrt(|Q|). */
+  double initial_radius = 0.0;
+  /** \brief The factor c of h0 = c d_bb / cbrt(|Q|): 2 in the paper, 1 for fine structure. */
+  double initial_radius_factor = 2.0;
+  /** \brief Growth of the radius per stage as a ratio of h0: dh = growth_ratio * h0 (0.5). */
+  double growth_ratio = 0.5;
+  /** \brief Support of the density weights as a ratio of h0: h_d = density_radius_ratio * h0. */
+  double density_radius_ratio = 0.5;
+  /** \brief K of Section 4.2: sigma is smoothed over the K nearest samples (5). */
+  int sigma_smoothing_k = 5;
+  /** \brief Smoothed sigma above which a sample is a branch candidate (0.9). */
+  double branch_threshold = 0.9;
+  /** \brief Tracing accepts the next sample while cos(angle(x_i x_{i-1}, x_i x_{i+1})) is at
+   *  most this value (-0.9): the branch must be nearly straight from sample to sample. */
+  double tracing_cosine = -0.9;
+  /** \brief A trace becomes a branch when it has at least this many samples (5). */
+  int min_branch_size = 5;
+  /** \brief Number of samples; 0 selects sample_ratio * |Q|. */
+  int sample_count = 0;
+  /** \brief Fraction of the input drawn as samples when sample_count is 0 (5%, Fig. 5). */
+  double sample_ratio = 0.05;
+  /** \brief Lower bound on the number of samples when the ratio gives fewer (never more
+   *  than the input). Small clouds need enough samples to trace branches at all. */
+  int min_sample_count = 300;
+  /** \brief Cap on the contraction iterations at one neighbourhood size. */
+  int max_iterations_per_stage = 30;
+  /** \brief A stage has converged when the mean movement of the contracting samples in one
+   *  iteration falls below convergence_tolerance * h. */
+  double convergence_tolerance = 1e-3;
+  /** \brief Cap on the number of neighbourhood sizes; the radius also never grows past the
+   *  bounding-box diagonal. */
+  int max_stages = 60;
+  /** \brief Weigh input points by 1/d_j (Section 4.3). */
+  bool density_weighting = true;
+  /** \brief Re-center branches by ellipse fitting in the normal plane (Section 4.4). */
+  bool recentering = true;
+  /** \brief The attraction weight of the contraction step. */
+  AttractionWeight attraction_weight = AttractionWeight::L1Median;
+  /** \brief Seed of the random sampling: the same seed gives the same skeleton. */
+  std::uint64_t seed = 0;
+  /** \brief Threads for the parallel loops; 0 uses all cores. Results do not depend on it. */
+  int threads = 0;
+
+  /** \brief Check every parameter. Returns an empty string when all are valid, else a
+   *  message naming the first bad parameter and its allowed range. */
+  std::string
+  validate() const;
+};
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The real scans live outside the project; tests that use them skip when the folder is absent.
+get_filename_component(PCL_L1SKELETON_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+# One executable per test file, linked with the library of its folder.
+function(pcl_l1skeleton_add_tests folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    set(target test_${folder}_${name})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${target} PRIVATE ${PCL_L1SKELETON_WARNINGS})
+    target_compile_definitions(${target} PRIVATE
+      PCL_L1SKELETON_SHARED_DATA_DIR="${PCL_L1SKELETON_SHARED_DATA_DIR}"
+      PCL_L1SKELETON_TOOL_DIR="$<TARGET_FILE_DIR:pcl_l1skeleton>/"
+      PCL_L1SKELETON_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 900 LABELS ${folder})
+  endforeach()
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+pcl_l1skeleton_add_tests(unit pcl_l1skeleton)
+pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
