@@ -32,12 +32,19 @@ if(PCL_L1SKELETON_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# PCL's include directories are added as SYSTEM so that warnings in its headers do not drown ours.
-add_library(pcl_l1skeleton_pcl INTERFACE)
-target_include_directories(pcl_l1skeleton_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(pcl_l1skeleton_pcl INTERFACE ${PCL_DEFINITIONS})
-
 set(LIB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/pcl_l1skeleton)
+# PCL's include directories are SYSTEM (in the headers target) so that warnings in its
+# headers do not drown ours.
+
+# --- headers: the public types, usable without linking the algorithm -----------------------
+add_library(pcl_l1skeleton_headers INTERFACE)
+add_library(pcl_l1skeleton::pcl_l1skeleton_headers ALIAS pcl_l1skeleton_headers)
+target_include_directories(pcl_l1skeleton_headers INTERFACE
+  $<BUILD_INTERFACE:${LIB_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(pcl_l1skeleton_headers SYSTEM INTERFACE $<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>)
+target_link_libraries(pcl_l1skeleton_headers INTERFACE
+  ${PCL_COMMON_LIBRARIES} Eigen3::Eigen Boost::boost)
 
 # --- core library: the algorithm and its building blocks -----------------------------------
 file(GLOB PCL_L1SKELETON_CORE_SOURCES CONFIGURE_DEPENDS
@@ -49,13 +56,8 @@ file(GLOB PCL_L1SKELETON_CORE_SOURCES CONFIGURE_DEPENDS
   ${LIB_DIR}/src/recentering/*.cpp)
 add_library(pcl_l1skeleton ${PCL_L1SKELETON_CORE_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton ALIAS pcl_l1skeleton)
-target_include_directories(pcl_l1skeleton PUBLIC
-  $<BUILD_INTERFACE:${LIB_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pcl_l1skeleton
-  PUBLIC ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} Eigen3::Eigen Boost::boost
-  PRIVATE $<BUILD_INTERFACE:pcl_l1skeleton_pcl>)
-target_include_directories(pcl_l1skeleton SYSTEM PUBLIC $<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>)
+  PUBLIC pcl_l1skeleton_headers ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
 target_compile_options(pcl_l1skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_l1skeleton PRIVATE OpenMP::OpenMP_CXX)
@@ -67,7 +69,7 @@ set_target_properties(pcl_l1skeleton PROPERTIES POSITION_INDEPENDENT_CODE ON
 file(GLOB PCL_L1SKELETON_IO_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/io/*.cpp)
 add_library(pcl_l1skeleton_io ${PCL_L1SKELETON_IO_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton_io ALIAS pcl_l1skeleton_io)
-target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton ${PCL_IO_LIBRARIES})
+target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton_headers ${PCL_IO_LIBRARIES})
 target_compile_options(pcl_l1skeleton_io PRIVATE ${PCL_L1SKELETON_WARNINGS})
 set_target_properties(pcl_l1skeleton_io PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -76,7 +78,7 @@ set_target_properties(pcl_l1skeleton_io PROPERTIES POSITION_INDEPENDENT_CODE ON
 file(GLOB PCL_L1SKELETON_SYNTHETIC_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/synthetic/*.cpp)
 add_library(pcl_l1skeleton_synthetic ${PCL_L1SKELETON_SYNTHETIC_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton_synthetic ALIAS pcl_l1skeleton_synthetic)
-target_link_libraries(pcl_l1skeleton_synthetic PUBLIC pcl_l1skeleton)
+target_link_libraries(pcl_l1skeleton_synthetic PUBLIC pcl_l1skeleton_headers)
 target_compile_options(pcl_l1skeleton_synthetic PRIVATE ${PCL_L1SKELETON_WARNINGS})
 set_target_properties(pcl_l1skeleton_synthetic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
