@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES CXX)
+project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES C CXX)
 
 # L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013) as a PCL-style library.
 set(CMAKE_CXX_STANDARD 17)
@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_L1SKELETON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_L1SKELETON_BUILD_TOOLS "Build the command-line tools" ON)
 option(PCL_L1SKELETON_WERROR "Treat compiler warnings as errors" OFF)
@@ -17,6 +18,8 @@ option(PCL_L1SKELETON_SANITIZE "Build with AddressSanitizer and UndefinedBehavio
 include(GNUInstallDirs)
 
 # Only the PCL modules we use: the core needs common/search/kdtree, the I/O library adds io.
+# VTK (pulled in by PCL io) refers to MPI::MPI_C without finding MPI itself.
+find_package(MPI QUIET COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree io)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)

@@ -34,6 +34,17 @@ public:
                std::vector<int>& indices,
                std::vector<double>& sqr_distances) const = 0;
 
+  /** \brief The k nearest points to query, nearest first (fewer when the set is smaller).
+   * \param[in] query the query position
+   * \param[in] k how many neighbours
+   * \param[out] indices indices of the points found (into the searched set)
+   * \param[out] sqr_distances their squared distances to query */
+  virtual void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const = 0;
+
   /** \brief Number of points in the searched set. */
   virtual std::size_t
   size() const = 0;

@@ -42,8 +42,17 @@ public:
     return points_.size();
   }
 
-  /** \brief The k nearest points to query (excluding index skip when skip >= 0), nearest
-   *  first, ties broken by index. Expands the search ring by ring. */
+  void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const override
+  {
+    nearestKSearch(query, k, -1, indices, sqr_distances);
+  }
+
+  /** \brief The k nearest points to query, excluding the point of index skip (when >= 0),
+   *  nearest first, ties broken by index. Grows the search ball until it holds k points. */
   void
   nearestKSearch(const Eigen::Vector3d& query,
                  int k,

@@ -1,0 +1,55 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+#include <pcl_l1skeleton/common/point_types.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Nearest node of every input point, or -1 when it is farther than the node's
+ *  limit (an outlier, or a part of the cloud the skeleton does not reach).
+ * \param[in] points input points
+ * \param[in] nodes skeleton nodes
+ * \param[in] limit per node the largest distance of a point it takes
+ * \param[in] cell grid cell size for the node search (about the node spacing)
+ * \param[in] threads number of threads (0: all); the result does not depend on it */
+std::vector<int>
+assignPointsToNodes(const Points& points,
+                    const Points& nodes,
+                    const std::vector<double>& limit,
+                    double cell,
+                    int threads);
+
+/** \brief A pair of nodes whose input points touch, and how many point pairs touch. */
+struct NodeContact
+{
+  Edge nodes; //!< (a, b), a < b
+  int count;  //!< number of touching point pairs
+};
+
+/** \brief Node pairs whose input points are neighbours on the scanned surface: for every
+ *  pair of input points closer than eps assigned to different nodes, the pair of nodes is
+ *  counted. Two skeleton nodes are connected in the shape exactly when the surface parts
+ *  they stand for touch, so these contacts give the skeleton's connectivity from the data
+ *  itself, even where tracing and bridges left gaps.
+ * \param[in] points input points
+ * \param[in] search radius search over points
+ * \param[in] node_of_point per input point its node or -1 (assignPointsToNodes)
+ * \param[in] eps contact distance between input points
+ * \param[in] threads number of threads (0: all); the result does not depend on it
+ * \return the contacts, sorted by node pair */
+std::vector<NodeContact>
+surfaceContacts(const Points& points,
+                const NeighborSearch& search,
+                const std::vector<int>& node_of_point,
+                double eps,
+                int threads);
+
+} // namespace l1skeleton
+} // namespace pcl

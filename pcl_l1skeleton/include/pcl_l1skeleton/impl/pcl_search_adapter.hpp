@@ -1,0 +1,122 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/search/search.h>
+
+#include <cmath>
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
+ *  library's compact, shifted, double-precision copy of the used points.
+ *
+ * Queries are shifted back to the user's frame and rounded to the point type's float
+ * coordinates for the PCL search; results are mapped to compact indices and their
+ * distances recomputed in double precision, so far-from-origin clouds lose nothing the
+ * float input had not already lost.
+ */
+template <typename PointT>
+class PclSearchAdapter : public NeighborSearch
+{
+public:
+  /** \param[in] tree the search, whose input is the user's cloud (and indices)
+   *  \param[in] points the compact points (internal frame)
+   *  \param[in] compact_of_input per point of the user's cloud its compact index, or -1
+   *  \param[in] offset internal frame + offset = user frame */
+  PclSearchAdapter(const typename pcl::search::Search<PointT>::Ptr& tree,
+                   const Points& points,
+                   const std::vector<int>& compact_of_input,
+                   const Eigen::Vector3d& offset)
+    : tree_(tree), points_(points), compact_of_input_(compact_of_input), offset_(offset)
+  {}
+
+  void
+  radiusSearch(const Eigen::Vector3d& query,
+               double radius,
+               std::vector<int>& indices,
+               std::vector<double>& sqr_distances) const override
+  {
+    indices.clear();
+    sqr_distances.clear();
+    pcl::Indices found;
+    std::vector<float> d2;
+    // A small margin covers the rounding of the query to float; exact distances decide.
+    const double margin = 1e-6 * (offset_.cwiseAbs().maxCoeff() + query.cwiseAbs().maxCoeff()) + 1e-7 * radius;
+    tree_->radiusSearch(toPoint(query), radius + margin, found, d2);
+    const double r2 = radius * radius;
+    for (const auto j : found) {
+      const int c = compactIndex(j);
+      if (c < 0)
+        continue;
+      const double dd = (points_[static_cast<std::size_t>(c)] - query).squaredNorm();
+      if (dd <= r2) {
+        indices.push_back(c);
+        sqr_distances.push_back(dd);
+      }
+    }
+  }
+
+  void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const override
+  {
+    indices.clear();
+    sqr_distances.clear();
+    if (k <= 0)
+      return;
+    pcl::Indices found;
+    std::vector<float> d2;
+    tree_->nearestKSearch(toPoint(query), k, found, d2);
+    for (const auto j : found) {
+      const int c = compactIndex(j);
+      if (c < 0)
+        continue;
+      indices.push_back(c);
+      sqr_distances.push_back((points_[static_cast<std::size_t>(c)] - query).squaredNorm());
+    }
+  }
+
+  std::size_t
+  size() const override
+  {
+    return points_.size();
+  }
+
+private:
+  PointT
+  toPoint(const Eigen::Vector3d& q) const
+  {
+    PointT p;
+    const Eigen::Vector3d u = q + offset_;
+    p.x = static_cast<float>(u.x());
+    p.y = static_cast<float>(u.y());
+    p.z = static_cast<float>(u.z());
+    return p;
+  }
+
+  int
+  compactIndex(pcl::index_t j) const
+  {
+    if (j < 0 || static_cast<std::size_t>(j) >= compact_of_input_.size())
+      return -1;
+    return compact_of_input_[static_cast<std::size_t>(j)];
+  }
+
+  typename pcl::search::Search<PointT>::Ptr tree_;
+  const Points& points_;
+  const std::vector<int>& compact_of_input_;
+  Eigen::Vector3d offset_;
+};
+
+} // namespace l1skeleton
+} // namespace pcl

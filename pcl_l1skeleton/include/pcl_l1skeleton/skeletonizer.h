@@ -1,0 +1,73 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+#include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/curve_skeleton.h>
+#include <pcl_l1skeleton/parameters.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Observer of the contraction: samples (internal frame), labels, h, stage, iteration
+ *  and whether the call comes at the end of a stage. */
+using StateCallback = std::function<void(const Points& samples,
+                                         const std::vector<SampleLabel>& labels,
+                                         double h,
+                                         int stage,
+                                         int iteration,
+                                         bool end_of_stage)>;
+
+/** \brief What skeletonize() returns: the graph in the internal frame and its attributes. */
+struct SkeletonizerResult
+{
+  Graph graph;                          //!< nodes and edges
+  std::vector<double> radius;           //!< per node thickness
+  std::vector<SkeletonNodeType> type;   //!< per node type
+  std::vector<int> branch;              //!< per node branch (-1 for junctions)
+  int num_branches = 0;                 //!< number of branches
+  std::vector<int> point_to_node;       //!< per input point its node, -1 for outliers
+  double h0 = 0.0;                      //!< initial radius used
+  double h_final = 0.0;                 //!< radius of the last stage
+  int stages = 0;                       //!< neighbourhood sizes used
+  int iterations = 0;                   //!< contraction iterations over all stages
+  int samples = 0;                      //!< samples drawn
+};
+
+/** \brief The whole L1-medial skeleton method on points already in double precision.
+ *
+ * The non-templated core of pcl::L1MedialSkeleton: random samples, density weights,
+ * contraction with growing neighbourhoods, branch tracing, bridges and joints, graph
+ * assembly and clean-up, down-sampling and smoothing, re-centering, thickness and the map
+ * from input points to nodes.
+ * \param[in] points the input points Q (finite; the caller shifts them near the origin)
+ * \param[in] search radius/knn search over points, safe for concurrent queries
+ * \param[in] params the parameters (validated here)
+ * \param[in] observer optional observer of the contraction
+ * \param[out] result the skeleton
+ * \param[out] error why it failed, when false is returned
+ * \return true on success (the skeleton may still be empty if nothing tube-like exists,
+ *  in which case error says so and false is returned) */
+bool
+skeletonize(const Points& points,
+            const NeighborSearch& search,
+            const Parameters& params,
+            const StateCallback& observer,
+            SkeletonizerResult& result,
+            std::string& error);
+
+/** \brief Indices of m distinct points out of n, drawn with the given seed, sorted. The
+ *  draw uses the raw output of std::mt19937_64 (whose sequence the C++ standard fixes), so
+ *  it is the same with every compiler and standard library. */
+std::vector<int>
+drawSamples(std::size_t n, std::size_t m, std::uint64_t seed);
+
+} // namespace l1skeleton
+} // namespace pcl

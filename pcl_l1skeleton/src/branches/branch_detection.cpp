@@ -1,0 +1,98 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/branches/branch_candidates.h>
+#include <pcl_l1skeleton/branches/branch_growth.h>
+#include <pcl_l1skeleton/branches/branch_tracing.h>
+#include <pcl_l1skeleton/common/uniform_grid.h>
+#include <pcl_l1skeleton/contraction/directionality.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// Candidates within this fraction of h from an accepted branch, but stepped over by the
+// trace, lie on that branch: they are absorbed rather than left to form a parallel copy.
+constexpr double kAbsorbRatio = 0.5;
+} // namespace
+
+int
+detectBranches(SampleState& s, double h, const Parameters& params)
+{
+  std::vector<int> members;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.isMoving(i))
+      members.push_back(static_cast<int>(i));
+  if (members.empty())
+    return 0;
+
+  UniformGrid grid;
+  grid.build(s.positionsWhere([&](std::size_t i) { return s.isMoving(i); }), h);
+
+  // Section 4.2: sigma of the non-branch samples, among themselves.
+  std::vector<double> sigma(s.size(), 1.0 / 3.0);
+  std::vector<Eigen::Vector3d> direction(s.size(), Eigen::Vector3d::UnitX());
+  std::vector<int> idx;
+  std::vector<double> d2;
+  for (const int i : members) {
+    const auto ui = static_cast<std::size_t>(i);
+    grid.radiusSearch(s.x[ui], h, idx, d2);
+    idx.erase(std::remove(idx.begin(), idx.end(), i), idx.end());
+    const Directionality d = computeDirectionality(s.x[ui], s.x, idx, h);
+    sigma[ui] = d.sigma;
+    direction[ui] = d.direction;
+  }
+  const std::vector<double> smoothed =
+      smoothSigma(sigma, members, s.x, grid, params.sigma_smoothing_k);
+
+  std::vector<char> candidate(s.size(), 0);
+  for (const int i : members)
+    candidate[static_cast<std::size_t>(i)] = smoothed[static_cast<std::size_t>(i)] > params.branch_threshold;
+
+  TracingInput in;
+  in.positions = &s.x;
+  in.candidate = &candidate;
+  in.sigma = &smoothed;
+  in.direction = &direction;
+  in.search = &grid;
+  in.radius = h;
+  in.max_cosine = params.tracing_cosine;
+  in.min_size = params.min_branch_size;
+  in.absorb_radius = kAbsorbRatio * h;
+  const TracingResult traced = traceBranches(in);
+
+  for (std::size_t b = 0; b < traced.branches.size(); ++b) {
+    const auto& chain = traced.branches[b];
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const auto c = static_cast<std::size_t>(chain[k]);
+      s.label[c] = SampleLabel::Branch;
+      s.frozen_h[c] = h;
+      if (k > 0)
+        s.links.link(chain[k - 1], chain[k]);
+    }
+    for (const int a : traced.absorbed[b]) {
+      // The nearest sample of the branch takes over the absorbed sample's links.
+      int nearest = chain.front();
+      double best = std::numeric_limits<double>::max();
+      for (const int c : chain) {
+        const double d = (s.x[static_cast<std::size_t>(c)] - s.x[static_cast<std::size_t>(a)]).squaredNorm();
+        if (d < best) {
+          best = d;
+          nearest = c;
+        }
+      }
+      s.links.absorb(a, nearest);
+      s.label[static_cast<std::size_t>(a)] = SampleLabel::Removed;
+    }
+    s.branches.push_back(chain);
+  }
+  return static_cast<int>(traced.branches.size());
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,67 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/branches/branch_growth.h>
+#include <pcl_l1skeleton/common/uniform_grid.h>
+
+#include <cmath>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// A sample is "along" a branch end when the angle between the end's outward direction and
+// the end-to-sample vector is below 45 degrees.
+const double kAheadCosine = std::sqrt(0.5);
+} // namespace
+
+int
+removeStraySamples(SampleState& s, double h)
+{
+  // Where each branch sample sits in its chain: ends get an outward direction.
+  std::vector<Eigen::Vector3d> outward(s.size(), Eigen::Vector3d::Zero());
+  for (const auto& chain : s.branches) {
+    if (chain.size() < 2)
+      continue;
+    const auto dir = [&](int end, int inner) {
+      const Eigen::Vector3d d = s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)];
+      return d.norm() > 0.0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
+    };
+    outward[static_cast<std::size_t>(chain.front())] = dir(chain.front(), chain[1]);
+    outward[static_cast<std::size_t>(chain.back())] = dir(chain.back(), chain[chain.size() - 2]);
+  }
+
+  UniformGrid all, branch;
+  all.build(s.positionsWhere([&](std::size_t i) { return !s.isRemoved(i); }), h);
+  branch.build(s.positionsWhere([&](std::size_t i) { return s.label[i] == SampleLabel::Branch; }),
+               0.5 * h);
+  std::vector<int> idx;
+  std::vector<double> d2;
+  std::vector<int> doomed;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.label[i] != SampleLabel::NonBranch)
+      continue; // bridges carry links and are never dropped here
+    all.radiusSearch(s.x[i], h, idx, d2);
+    if (idx.size() <= 1) { // only itself: alone in its neighbourhood
+      doomed.push_back(static_cast<int>(i));
+      continue;
+    }
+    branch.nearestKSearch(s.x[i], 1, idx, d2);
+    if (idx.empty() || d2[0] > 0.25 * h * h)
+      continue;
+    const auto p = static_cast<std::size_t>(idx[0]);
+    const Eigen::Vector3d offset = s.x[i] - s.x[p];
+    const bool ahead_of_end = !outward[p].isZero() && offset.dot(outward[p]) > kAheadCosine * offset.norm();
+    if (!ahead_of_end)
+      doomed.push_back(static_cast<int>(i));
+  }
+  // Decided on the same state for all, then applied: the order of samples does not matter.
+  for (const int i : doomed)
+    s.label[static_cast<std::size_t>(i)] = SampleLabel::Removed;
+  return static_cast<int>(doomed.size());
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,214 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/common/uniform_grid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <utility>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// A dense cell array is used while it is at most this many times larger than the point
+// count (plus a constant): beyond it the occupied cells are kept as sorted keys instead.
+constexpr std::int64_t kDenseCellsPerPoint = 8;
+constexpr std::int64_t kDenseCellsConstant = 1 << 16;
+// Cell coordinates are clamped to this range so that keys never overflow.
+constexpr std::int64_t kMaxCellCoordinate = (std::int64_t{1} << 20) - 1;
+} // namespace
+
+std::int64_t
+UniformGrid::cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const
+{
+  return (iz * dims_[1] + iy) * dims_[0] + ix;
+}
+
+void
+UniformGrid::build(const Points& points, double cell_size)
+{
+  points_ = points;
+  cell_ = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
+  cell_start_.clear();
+  sorted_.clear();
+  keys_.clear();
+  key_start_.clear();
+
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(std::numeric_limits<double>::lowest());
+  std::size_t finite = 0;
+  for (const auto& p : points_) {
+    if (!p.allFinite())
+      continue;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    ++finite;
+  }
+  if (finite == 0) {
+    dims_[0] = dims_[1] = dims_[2] = 0;
+    return;
+  }
+  // Grow the cell until the grid's extent fits the coordinate range (huge spreads of
+  // points with a tiny cell would otherwise overflow the keys).
+  for (int axis = 0; axis < 3; ++axis)
+    while ((hi[axis] - lo[axis]) / cell_ >= static_cast<double>(kMaxCellCoordinate))
+      cell_ *= 2.0;
+  origin_ = lo;
+  for (int axis = 0; axis < 3; ++axis)
+    dims_[axis] = static_cast<std::int64_t>(std::floor((hi[axis] - lo[axis]) / cell_)) + 1;
+
+  const double cells = static_cast<double>(dims_[0]) * static_cast<double>(dims_[1]) *
+                       static_cast<double>(dims_[2]);
+  hashed_ = cells > static_cast<double>(kDenseCellsPerPoint * static_cast<std::int64_t>(finite) +
+                                        kDenseCellsConstant);
+
+  std::vector<std::int64_t> key_of(points_.size(), -1);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const auto& p = points_[i];
+    if (!p.allFinite())
+      continue;
+    std::int64_t c[3];
+    for (int axis = 0; axis < 3; ++axis)
+      c[axis] = std::min<std::int64_t>(
+          dims_[axis] - 1,
+          std::max<std::int64_t>(0, static_cast<std::int64_t>((p[axis] - origin_[axis]) / cell_)));
+    key_of[i] = cellKey(c[0], c[1], c[2]);
+  }
+
+  if (!hashed_) {
+    // Counting sort of the points by cell.
+    const auto n_cells = static_cast<std::size_t>(cells);
+    cell_start_.assign(n_cells + 1, 0);
+    for (const auto k : key_of)
+      if (k >= 0)
+        ++cell_start_[static_cast<std::size_t>(k) + 1];
+    for (std::size_t c = 0; c < n_cells; ++c)
+      cell_start_[c + 1] += cell_start_[c];
+    sorted_.resize(finite);
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      if (key_of[i] >= 0)
+        sorted_[fill[static_cast<std::size_t>(key_of[i])]++] = static_cast<int>(i);
+    return;
+  }
+
+  // Sparse occupancy: sort the point indices by key (stable: ties by index).
+  sorted_.reserve(finite);
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    if (key_of[i] >= 0)
+      sorted_.push_back(static_cast<int>(i));
+  std::stable_sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
+    return key_of[static_cast<std::size_t>(a)] < key_of[static_cast<std::size_t>(b)];
+  });
+  for (std::size_t s = 0; s < sorted_.size(); ++s) {
+    const auto k = key_of[static_cast<std::size_t>(sorted_[s])];
+    if (keys_.empty() || keys_.back() != k) {
+      keys_.push_back(k);
+      key_start_.push_back(static_cast<std::uint32_t>(s));
+    }
+  }
+  key_start_.push_back(static_cast<std::uint32_t>(sorted_.size()));
+}
+
+void
+UniformGrid::visitCells(const Eigen::Vector3d& query,
+                        double radius,
+                        std::vector<int>& indices,
+                        std::vector<double>& sqr_distances) const
+{
+  if (dims_[0] == 0 || !query.allFinite() || !(radius >= 0.0))
+    return;
+  const double r2 = radius * radius;
+  std::int64_t lo[3], hi[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const double a = (query[axis] - radius - origin_[axis]) / cell_;
+    const double b = (query[axis] + radius - origin_[axis]) / cell_;
+    if (b < 0.0 || a >= static_cast<double>(dims_[axis]))
+      return; // the ball misses the grid
+    lo[axis] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(a)));
+    hi[axis] = std::min<std::int64_t>(dims_[axis] - 1, static_cast<std::int64_t>(std::floor(b)));
+  }
+  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+      std::uint32_t begin, end;
+      if (!hashed_) {
+        begin = cell_start_[static_cast<std::size_t>(cellKey(lo[0], y, z))];
+        end = cell_start_[static_cast<std::size_t>(cellKey(hi[0], y, z)) + 1];
+      }
+      else {
+        // The cells of one x-row are consecutive keys: find the occupied ones by bisection.
+        const auto first = std::lower_bound(keys_.begin(), keys_.end(), cellKey(lo[0], y, z));
+        const auto last = std::upper_bound(first, keys_.end(), cellKey(hi[0], y, z));
+        begin = key_start_[static_cast<std::size_t>(first - keys_.begin())];
+        end = key_start_[static_cast<std::size_t>(last - keys_.begin())];
+      }
+      for (std::uint32_t s = begin; s < end; ++s) {
+        const int idx = sorted_[s];
+        const double d2 = (points_[static_cast<std::size_t>(idx)] - query).squaredNorm();
+        if (d2 <= r2) {
+          indices.push_back(idx);
+          sqr_distances.push_back(d2);
+        }
+      }
+    }
+}
+
+void
+UniformGrid::radiusSearch(const Eigen::Vector3d& query,
+                          double radius,
+                          std::vector<int>& indices,
+                          std::vector<double>& sqr_distances) const
+{
+  indices.clear();
+  sqr_distances.clear();
+  visitCells(query, radius, indices, sqr_distances);
+}
+
+void
+UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
+                            int k,
+                            int skip,
+                            std::vector<int>& indices,
+                            std::vector<double>& sqr_distances) const
+{
+  indices.clear();
+  sqr_distances.clear();
+  const std::size_t available = sorted_.size() - ((skip >= 0 && skip < static_cast<int>(points_.size()) &&
+                                                   points_[static_cast<std::size_t>(skip)].allFinite())
+                                                      ? 1
+                                                      : 0);
+  const std::size_t want = std::min<std::size_t>(k > 0 ? static_cast<std::size_t>(k) : 0, available);
+  if (want == 0 || !query.allFinite())
+    return;
+  std::vector<int> found;
+  std::vector<double> d2;
+  std::vector<std::pair<double, int>> best;
+  const double extent = std::max({dims_[0], dims_[1], dims_[2]}) * cell_;
+  // Grow the radius until the ball holds enough points; points within the radius are then
+  // guaranteed to include the k nearest.
+  for (double radius = cell_;; radius *= 2.0) {
+    found.clear();
+    d2.clear();
+    visitCells(query, radius, found, d2);
+    best.clear();
+    for (std::size_t i = 0; i < found.size(); ++i)
+      if (found[i] != skip)
+        best.emplace_back(d2[i], found[i]);
+    if (best.size() >= want || radius > 2.0 * extent + (query - origin_).norm())
+      break;
+  }
+  std::sort(best.begin(), best.end());
+  best.resize(std::min(best.size(), want));
+  for (const auto& b : best) {
+    indices.push_back(b.second);
+    sqr_distances.push_back(b.first);
+  }
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,38 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/contraction/density_weights.h>
+#include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/contraction/kernel.h>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+std::vector<double>
+computeDensityWeights(const Points& points, const NeighborSearch& search, double h_d, int threads)
+{
+  std::vector<double> weights(points.size(), 1.0);
+  const auto n = static_cast<std::ptrdiff_t>(points.size());
+  const int nthreads = resolveThreads(threads);
+  (void)nthreads;
+#pragma omp parallel num_threads(nthreads) if (n > 1000)
+  {
+    std::vector<int> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(dynamic, 256)
+    for (std::ptrdiff_t j = 0; j < n; ++j) {
+      const auto& q = points[static_cast<std::size_t>(j)];
+      search.radiusSearch(q, h_d, idx, d2);
+      double density = 1.0;
+      for (std::size_t k = 0; k < idx.size(); ++k)
+        if (idx[k] != j) // the point itself is not its own neighbour (j' != j)
+          density += theta(d2[k], h_d);
+      weights[static_cast<std::size_t>(j)] = 1.0 / density;
+    }
+  }
+  return weights;
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,117 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+#include <pcl_l1skeleton/graph/spanning_skeleton.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+double
+boundedPathLength(const Points& nodes,
+                  const std::vector<std::vector<int>>& adj,
+                  int a,
+                  int b,
+                  double bound,
+                  bool skip_direct)
+{
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::unordered_map<int, double> dist; // sparse: only the nodes reached
+  const auto lookup = [&](int v) -> double {
+    const auto it = dist.find(v);
+    return it == dist.end() ? std::numeric_limits<double>::infinity() : it->second;
+  };
+  const auto store = [&](int v, double d) { dist[v] = d; };
+  store(a, 0.0);
+  queue.emplace(0.0, a);
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > bound)
+      break;
+    if (d > lookup(v))
+      continue;
+    if (v == b)
+      return d;
+    for (const int w : adj[static_cast<std::size_t>(v)]) {
+      if (skip_direct && ((v == a && w == b) || (v == b && w == a)))
+        continue;
+      const double nd = d + (nodes[static_cast<std::size_t>(v)] - nodes[static_cast<std::size_t>(w)]).norm();
+      if (nd <= bound && nd < lookup(w)) {
+        store(w, nd);
+        queue.emplace(nd, w);
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+std::vector<Edge>
+spanningSkeleton(const Points& nodes,
+                 const std::vector<Edge>& candidates,
+                 const std::vector<double>& scale,
+                 double loop_factor)
+{
+  Graph all;
+  all.nodes = nodes;
+  all.edges = candidates;
+  normalizeEdges(all);
+  const auto length = [&](const Edge& e) {
+    return (nodes[static_cast<std::size_t>(e[0])] - nodes[static_cast<std::size_t>(e[1])]).norm();
+  };
+
+  using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                  boost::property<boost::edge_weight_t, double, boost::property<boost::edge_index_t, std::size_t>>>;
+  G g(nodes.size());
+  for (std::size_t k = 0; k < all.edges.size(); ++k) {
+    const auto& e = all.edges[k];
+    boost::add_edge(static_cast<std::size_t>(e[0]), static_cast<std::size_t>(e[1]),
+                    G::edge_property_type(length(e), k), g);
+  }
+  std::vector<boost::graph_traits<G>::edge_descriptor> tree;
+  boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+  std::vector<char> in_tree(all.edges.size(), 0);
+  const auto index = boost::get(boost::edge_index, g);
+  for (const auto& e : tree)
+    in_tree[boost::get(index, e)] = 1;
+
+  Graph chosen;
+  chosen.nodes = nodes;
+  for (std::size_t k = 0; k < all.edges.size(); ++k)
+    if (in_tree[k])
+      chosen.edges.push_back(all.edges[k]);
+  auto adj = adjacency(chosen);
+
+  // Holes: the left-out candidates, shortest first, each kept only when the forest (with
+  // the holes closed so far) has no path between its ends shorter than the hole bound.
+  std::vector<std::size_t> rest;
+  for (std::size_t k = 0; k < all.edges.size(); ++k)
+    if (!in_tree[k])
+      rest.push_back(k);
+  std::stable_sort(rest.begin(), rest.end(),
+                   [&](std::size_t a, std::size_t b) { return length(all.edges[a]) < length(all.edges[b]); });
+  for (const std::size_t k : rest) {
+    const auto& e = all.edges[k];
+    const double bound = loop_factor * std::max(scale[static_cast<std::size_t>(e[0])], scale[static_cast<std::size_t>(e[1])]);
+    if (boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
+      continue;
+    chosen.edges.push_back(e);
+    adj[static_cast<std::size_t>(e[0])].push_back(e[1]);
+    adj[static_cast<std::size_t>(e[1])].push_back(e[0]);
+  }
+  normalizeEdges(chosen);
+  return chosen.edges;
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,278 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/branches/branch_growth.h>
+#include <pcl_l1skeleton/common/sample_state.h>
+#include <pcl_l1skeleton/common/uniform_grid.h>
+#include <pcl_l1skeleton/contraction/contraction_stage.h>
+#include <pcl_l1skeleton/contraction/density_weights.h>
+#include <pcl_l1skeleton/graph/branch_resampling.h>
+#include <pcl_l1skeleton/graph/graph_cleanup.h>
+#include <pcl_l1skeleton/graph/inside_test.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+#include <pcl_l1skeleton/graph/spanning_skeleton.h>
+#include <pcl_l1skeleton/graph/surface_adjacency.h>
+#include <pcl_l1skeleton/skeletonizer.h>
+
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <pcl/console/print.h>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// Joints collapse bridge points closer than this fraction of h (Section 4.2, rule i).
+constexpr double kJointRatio = 0.5;
+// Nodes of the final skeleton are spaced at this fraction of h0 along each branch.
+constexpr double kNodeSpacingRatio = 0.5;
+// Smoothing passes of each branch after down-sampling (1/4, 1/2, 1/4 weights).
+constexpr int kSmoothingPasses = 3;
+// Cycles shorter than this many local radii are knots around a junction, not holes.
+constexpr double kShortCycleFactor = 6.0;
+// Spurs shorter than this many junction radii are surface bumps, not limbs.
+constexpr double kSpurFactor = 1.5;
+// An input point farther than this many node radii (plus h0/2) from its node is an outlier.
+constexpr double kOutlierRadiusFactor = 2.0;
+// Two nodes are candidates for an edge when at least this many pairs of their input points
+// touch (one pair may be an outlier).
+constexpr int kMinContacts = 2;
+
+struct Frame
+{
+  double d_bb = 0.0;
+};
+
+double
+boundingBoxDiagonal(const Points& q)
+{
+  Eigen::Vector3d lo = q.front(), hi = q.front();
+  for (const auto& p : q) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
+// The graph of frozen samples and bridges with their links (Section 4.2).
+Graph
+assembleSampleGraph(const SampleState& s, std::vector<int>& sample_of_node)
+{
+  Graph g;
+  std::vector<int> node_of(s.size(), -1);
+  sample_of_node.clear();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool keep = s.label[i] == SampleLabel::Branch ||
+                      (s.label[i] == SampleLabel::Bridge && s.links.degree(static_cast<int>(i)) > 0);
+    if (!keep)
+      continue;
+    node_of[i] = static_cast<int>(g.nodes.size());
+    g.nodes.push_back(s.x[i]);
+    sample_of_node.push_back(static_cast<int>(i));
+  }
+  for (const auto& e : s.links.edges()) {
+    const int a = node_of[static_cast<std::size_t>(e[0])], b = node_of[static_cast<std::size_t>(e[1])];
+    if (a >= 0 && b >= 0)
+      g.edges.push_back({a, b});
+  }
+  normalizeEdges(g);
+  return g;
+}
+
+// Keep only nodes with edges (or the single node of an edgeless skeleton), carrying the
+// per-node scales along.
+Graph
+compact(const Graph& g, NodeScales& scales)
+{
+  const auto degree = nodeDegrees(g);
+  std::vector<char> keep(g.nodes.size(), 0);
+  for (std::size_t i = 0; i < g.nodes.size(); ++i)
+    keep[i] = degree[i] > 0;
+  std::vector<int> map;
+  Graph out = keepNodes(g, keep, &map);
+  NodeScales next;
+  for (std::size_t i = 0; i < g.nodes.size(); ++i)
+    if (map[i] >= 0) {
+      next.radius.push_back(scales.radius[i]);
+      next.h.push_back(scales.h[i]);
+    }
+  scales = std::move(next);
+  return out;
+}
+
+std::vector<int>
+mapPointsToNodes(const Points& q, const Graph& g, const std::vector<double>& radius, double h0)
+{
+  std::vector<int> map(q.size(), -1);
+  if (g.nodes.empty())
+    return map;
+  UniformGrid grid;
+  grid.build(g.nodes, h0);
+  std::vector<int> idx;
+  std::vector<double> d2;
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    grid.nearestKSearch(q[j], 1, idx, d2);
+    if (idx.empty())
+      continue;
+    const double limit = kOutlierRadiusFactor * radius[static_cast<std::size_t>(idx[0])] + 0.5 * h0;
+    if (d2[0] <= limit * limit)
+      map[j] = idx[0];
+  }
+  return map;
+}
+} // namespace
+
+std::vector<int>
+drawSamples(std::size_t n, std::size_t m, std::uint64_t seed)
+{
+  m = std::min(m, n);
+  std::vector<int> pool(n);
+  std::iota(pool.begin(), pool.end(), 0);
+  std::mt19937_64 rng(seed);
+  // Partial Fisher-Yates; the modulo bias is below 2^-40 for any cloud that fits in memory.
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
+    std::swap(pool[i], pool[j]);
+  }
+  pool.resize(m);
+  std::sort(pool.begin(), pool.end());
+  return pool;
+}
+
+bool
+skeletonize(const Points& q,
+            const NeighborSearch& search,
+            const Parameters& p,
+            const StateCallback& observer,
+            SkeletonizerResult& result,
+            std::string& error)
+{
+  result = SkeletonizerResult{};
+  error = p.validate();
+  if (!error.empty())
+    return false;
+  if (q.size() < 2) {
+    error = "the cloud needs at least two finite points, it has " + std::to_string(q.size());
+    return false;
+  }
+  const double d_bb = boundingBoxDiagonal(q);
+  if (!(d_bb > 0.0) || !std::isfinite(d_bb)) {
+    error = "all points coincide: the cloud has no extent to skeletonize";
+    return false;
+  }
+  const auto n = static_cast<double>(q.size());
+  const double h0 =
+      p.initial_radius > 0.0 ? p.initial_radius : p.initial_radius_factor * d_bb / std::cbrt(n);
+  const double dh = p.growth_ratio * h0;
+  result.h0 = h0;
+
+  // Section 4.3: density weights, computed once at h_d.
+  const std::vector<double> weights =
+      p.density_weighting ? computeDensityWeights(q, search, p.density_radius_ratio * h0, p.threads)
+                          : std::vector<double>{};
+
+  // Random samples X (Section 3).
+  std::size_t m = p.sample_count > 0 ? static_cast<std::size_t>(p.sample_count)
+                                     : static_cast<std::size_t>(std::llround(p.sample_ratio * n));
+  if (p.sample_count == 0)
+    m = std::max(m, std::min(static_cast<std::size_t>(p.min_sample_count), q.size()));
+  m = std::min(m, q.size());
+  Points start;
+  for (const int j : drawSamples(q.size(), m, p.seed))
+    start.push_back(q[static_cast<std::size_t>(j)]);
+  SampleState s(start);
+  result.samples = static_cast<int>(m);
+
+  // Section 4.2: contraction with growing neighbourhoods.
+  double h = h0;
+  for (int stage = 0; stage < p.max_stages; ++stage) {
+    h = h0 + stage * dh;
+    if (stage > 0 && h > d_bb)
+      break;
+    const auto notify = [&](int iteration, bool end) {
+      if (observer)
+        observer(s.x, s.label, h, stage, iteration, end);
+    };
+    const int iterations =
+        contractAtRadius(q, weights, search, s, h, p, [&](int it) { notify(it, false); });
+    result.iterations += iterations;
+    const int nb = detectBranches(s, h, p);
+    const int nbr = selectBridgePoints(s, h);
+    const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
+    const int nr = removeStraySamples(s, h);
+    PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g: %d iterations, %d branches, %d bridges, "
+              "%d joints, %d samples removed\n",
+              stage, h, iterations, nb, nbr, nj, nr);
+    result.stages = stage + 1;
+    notify(iterations, true);
+    bool moving = false;
+    for (std::size_t i = 0; i < s.size() && !moving; ++i)
+      moving = s.isMoving(i);
+    if (!moving)
+      break;
+  }
+  result.h_final = h;
+
+  // The explicit graph: chains, bridges and joints, then the clean-up rules.
+  std::vector<int> sample_of_node;
+  Graph g = assembleSampleGraph(s, sample_of_node);
+  if (g.edges.empty()) {
+    error = "no branch was found at any neighbourhood size: the cloud has no curve-like "
+            "structure (too few points, or a blob or a flat sheet)";
+    return false;
+  }
+  const InsideTest inside(q, search);
+  NodeScales scales;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+    scales.radius.push_back(inside.localRadius(g.nodes[v]));
+    const double fh = s.frozen_h[static_cast<std::size_t>(sample_of_node[v])];
+    scales.h.push_back(fh > 0.0 ? fh : h);
+  }
+
+  // Connectivity from the data: nodes whose surface points touch are candidates, next to
+  // the chains, bridges and joints of the contraction; a spanning forest of them plus the
+  // edges that close real holes is the skeleton's topology.
+  std::vector<double> limit(g.nodes.size());
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    limit[v] = kOutlierRadiusFactor * scales.radius[v] + 0.5 * h0;
+  const std::vector<int> node_of_point = assignPointsToNodes(q, g.nodes, limit, 0.5 * h0, p.threads);
+  std::vector<Edge> candidates = g.edges;
+  for (const auto& c : surfaceContacts(q, search, node_of_point, p.density_radius_ratio * h0, p.threads))
+    if (c.count >= kMinContacts)
+      candidates.push_back(c.nodes);
+  // A hole smaller than the neighbourhood it formed in cannot be told from the gap that
+  // tracing leaves around a junction: the scale of a node is max(radius, h/2).
+  std::vector<double> hole_scale(g.nodes.size());
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    hole_scale[v] = std::max(scales.radius[v], 0.5 * scales.h[v]);
+  g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor);
+  mergeCloseJunctions(g, scales);
+  pruneShortSpurs(g, scales, kSpurFactor);
+  g = compact(g, scales);
+  connectComponents(g, scales, inside);
+  dropSmallComponents(g, p.min_branch_size);
+  g = compact(g, scales);
+  if (g.edges.empty()) {
+    error = "the branches found were all too small to form a skeleton";
+    return false;
+  }
+
+  // Section 4.2, last step: per-branch down-sampling and smoothing.
+  g = resampleBranches(g, kNodeSpacingRatio * h0, kSmoothingPasses);
+
+  result.radius.resize(g.nodes.size());
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    result.radius[v] = inside.localRadius(g.nodes[v]);
+  result.num_branches = classifyNodes(g, result.type, result.branch);
+  result.point_to_node = mapPointsToNodes(q, g, result.radius, h0);
+  result.graph = std::move(g);
+  return true;
+}
+
+} // namespace l1skeleton
+} // namespace pcl
