@@ -1,0 +1,93 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+#include <pcl_l1skeleton/common/point_types.h>
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Settings of the re-centering of one skeleton node (Section 4.4).
+ *
+ * Every distance is a ratio of the caller's local scale h (the current neighbourhood
+ * radius, about the tube radius or larger), so the defaults hold in any units. */
+struct RecenteringOptions
+{
+  /** \brief Input points within search_ratio * h of the node are candidates (2.0): wide
+   *  enough to reach the far side of a tube of radius h from a node that is off-centre. */
+  double search_ratio = 2.0;
+  /** \brief Candidates within slab_ratio * h of the plane P_x are projected onto it (0.25):
+   *  thin enough that a curved branch still cuts an ellipse, thick enough for many points. */
+  double slab_ratio = 0.25;
+  /** \brief Fewest projected points for a fit to be accepted (12; an ellipse has 5 unknowns). */
+  int min_points = 12;
+  /** \brief Largest accepted ratio a / b of the fitted ellipse (3.0): longer ellipses are
+   *  usually fits to a flat patch or to two branches at once. */
+  double max_axis_ratio = 3.0;
+  /** \brief Largest accepted move |c - x| as a ratio of h (1.0): the contraction already
+   *  put x inside the tube, so a centre farther away belongs to something else. */
+  double max_shift_ratio = 1.0;
+  /** \brief Largest accepted RMS distance of the points to the fit, as a ratio of the
+   *  minor semi-axis b (or of the circle radius) (0.15). */
+  double max_rms_ratio = 0.15;
+  /** \brief Cap on the Gauss-Newton steps of each fit (100). */
+  int max_iterations = 100;
+
+  /** \brief Check every option. Returns an empty string when all are valid, else a message
+   *  naming the first bad option and its allowed range. */
+  std::string
+  validate() const;
+};
+
+/** \brief A re-centered skeleton node. */
+struct RecenteredNode
+{
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(); //!< the fitted centre, or x
+  /** \brief Thickness: sqrt(a b) of the accepted ellipse or the accepted circle's radius;
+   *  without an accepted fit, the median distance of the projected points to x (0 when
+   *  there are none). */
+  double radius = 0.0;
+  /** \brief True when a fit was accepted and position is its centre; false when position
+   *  is x itself. */
+  bool moved = false;
+};
+
+/** \brief Re-center one skeleton node by fitting an ellipse to the cross-section of the input
+ *  around it (Huang et al. 2013, Section 4.4).
+ *
+ * The input points within options.search_ratio * local_scale of x whose distance to the
+ * plane P_x (through x, normal to tangent) is below options.slab_ratio * local_scale are
+ * projected onto P_x. A circle is fitted to them (Taubin's algebraic fit refined by the
+ * geometric fit), then an ellipse by the geometric fit of Gander, Golub and Strebel
+ * started from that circle. The ellipse centre is taken when the fit converged on at least
+ * options.min_points points with a / b <= options.max_axis_ratio, a shift |c - x| <=
+ * options.max_shift_ratio * local_scale and an RMS residual <= options.max_rms_ratio * b;
+ * otherwise the circle centre, under the same tests (with a = b = r); otherwise x stays.
+ * Fitting a centre instead of taking a median is what corrects nodes where one side of
+ * the surface is missing (a single scanner view), since an arc fixes its centre.
+ * \param[in] x the node position
+ * \param[in] tangent the branch direction at x (any nonzero length)
+ * \param[in] local_scale the caller's neighbourhood radius h (> 0)
+ * \param[in] cloud the input points Q
+ * \param[in] search radius search over cloud (indices into cloud)
+ * \param[in] options the settings, see RecenteringOptions
+ * \return the node; position = x and moved = false when nothing was accepted or an
+ *  argument is invalid (reported with PCL_ERROR). Deterministic: the result depends on the
+ *  set of neighbours only through their sorted indices. */
+RecenteredNode
+recenterNode(const Eigen::Vector3d& x,
+             const Eigen::Vector3d& tangent,
+             double local_scale,
+             const Points& cloud,
+             const NeighborSearch& search,
+             const RecenteringOptions& options = RecenteringOptions());
+
+} // namespace l1skeleton
+} // namespace pcl

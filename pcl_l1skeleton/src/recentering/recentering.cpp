@@ -1,0 +1,167 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/recentering/ellipse_fit.h>
+#include <pcl_l1skeleton/recentering/recentering.h>
+
+#include <pcl/console/print.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+/** An orthonormal basis (u, v) of the plane normal to the unit vector t, chosen from t alone
+ *  so that the 2D coordinates are reproducible. */
+void
+planeBasis(const Eigen::Vector3d& t, Eigen::Vector3d& u, Eigen::Vector3d& v)
+{
+  // Crossing with the coordinate axis least aligned with t is best conditioned.
+  Eigen::Vector3d::Index axis = 0;
+  t.cwiseAbs().minCoeff(&axis);
+  u = t.cross(Eigen::Vector3d::Unit(axis)).normalized();
+  v = t.cross(u);
+}
+
+/** Median of the values (the mean of the two middle ones for an even count); 0 when empty. */
+double
+median(std::vector<double> values)
+{
+  if (values.empty())
+    return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1)
+    return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
+}
+
+/** RMS of the geometric circle residuals |p - c| - r. */
+double
+circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& center, double radius)
+{
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const double r = (p - center).norm() - radius;
+    sum += r * r;
+  }
+  return std::sqrt(sum / static_cast<double>(points.size()));
+}
+
+} // namespace
+
+std::string
+RecenteringOptions::validate() const
+{
+  std::ostringstream message;
+  if (!(std::isfinite(search_ratio) && search_ratio > 0.0))
+    message << "search_ratio is " << search_ratio << ", must be finite and > 0";
+  else if (!(std::isfinite(slab_ratio) && slab_ratio > 0.0))
+    message << "slab_ratio is " << slab_ratio << ", must be finite and > 0";
+  else if (min_points < 5)
+    message << "min_points is " << min_points << ", must be >= 5 (an ellipse has 5 unknowns)";
+  else if (!(max_axis_ratio >= 1.0)) // infinity allowed: no limit
+    message << "max_axis_ratio is " << max_axis_ratio << ", must be >= 1";
+  else if (!(max_shift_ratio >= 0.0))
+    message << "max_shift_ratio is " << max_shift_ratio << ", must be >= 0";
+  else if (!(max_rms_ratio >= 0.0))
+    message << "max_rms_ratio is " << max_rms_ratio << ", must be >= 0";
+  else if (max_iterations < 1)
+    message << "max_iterations is " << max_iterations << ", must be >= 1";
+  return message.str();
+}
+
+RecenteredNode
+recenterNode(const Eigen::Vector3d& x,
+             const Eigen::Vector3d& tangent,
+             double local_scale,
+             const Points& cloud,
+             const NeighborSearch& search,
+             const RecenteringOptions& options)
+{
+  RecenteredNode node;
+  node.position = x;
+  const std::string invalid = options.validate();
+  if (!invalid.empty()) {
+    PCL_ERROR("[pcl::l1skeleton::recenterNode] options: %s.\n", invalid.c_str());
+    return node;
+  }
+  const double tangent_norm = tangent.norm();
+  if (!x.allFinite() || !tangent.allFinite() || !(tangent_norm > 0.0) ||
+      !std::isfinite(local_scale) || !(local_scale > 0.0)) {
+    PCL_ERROR("[pcl::l1skeleton::recenterNode] x and tangent must be finite, tangent "
+              "nonzero and local_scale (%g) finite and > 0.\n",
+              local_scale);
+    return node;
+  }
+  const Eigen::Vector3d t = tangent / tangent_norm;
+  Eigen::Vector3d u, v;
+  planeBasis(t, u, v);
+
+  // The cross-section: candidates near the plane P_x, projected into its (u, v) frame
+  // with x at the origin. Sorted indices make the result independent of the search order.
+  std::vector<int> indices;
+  std::vector<double> sqr_distances;
+  search.radiusSearch(x, options.search_ratio * local_scale, indices, sqr_distances);
+  std::sort(indices.begin(), indices.end());
+  const double slab = options.slab_ratio * local_scale;
+  std::vector<Eigen::Vector2d> section;
+  section.reserve(indices.size());
+  for (const int index : indices) {
+    if (index < 0 || static_cast<std::size_t>(index) >= cloud.size())
+      continue;
+    const Eigen::Vector3d d = cloud[static_cast<std::size_t>(index)] - x;
+    if (!d.allFinite() || !(std::abs(d.dot(t)) < slab))
+      continue;
+    section.emplace_back(d.dot(u), d.dot(v));
+  }
+
+  const double max_shift = options.max_shift_ratio * local_scale;
+  const bool enough = section.size() >= static_cast<std::size_t>(options.min_points);
+  const auto accept = [&](const Eigen::Vector2d& fit_center, double a, double b, double rms) {
+    return b > 0.0 && a <= options.max_axis_ratio * b && fit_center.norm() <= max_shift &&
+           rms <= options.max_rms_ratio * b;
+  };
+
+  Eigen::Vector2d start_center, center;
+  double start_radius = 0.0, radius = 0.0;
+  if (enough && fitCircleAlgebraic(section, start_center, start_radius) &&
+      fitCircleGeometric(
+          section, start_center, start_radius, center, radius, options.max_iterations)) {
+    Ellipse2D circle;
+    circle.center = center;
+    circle.a = circle.b = radius;
+    EllipseFitResult fit;
+    const bool converged = fitEllipseGeometric(section, circle, fit, options.max_iterations);
+    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms)) {
+      node.position = x + fit.ellipse.center.x() * u + fit.ellipse.center.y() * v;
+      node.radius = std::sqrt(fit.ellipse.a * fit.ellipse.b);
+      node.moved = true;
+      return node;
+    }
+    if (accept(center, radius, radius, circleRms(section, center, radius))) {
+      node.position = x + center.x() * u + center.y() * v;
+      node.radius = radius;
+      node.moved = true;
+      return node;
+    }
+  }
+
+  std::vector<double> distances(section.size());
+  for (std::size_t i = 0; i < section.size(); ++i)
+    distances[i] = section[i].norm();
+  node.radius = median(distances);
+  return node;
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,380 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * Re-centering of one node (Section 4.4) on cylinders with known axes: a one-sided scan,
+ * full and elliptic tubes, the fallbacks, too few points, bad arguments and determinism.
+ */
+#include <pcl_l1skeleton/recentering/recentering.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace
+{
+using pcl::l1skeleton::NeighborSearch;
+using pcl::l1skeleton::Points;
+using pcl::l1skeleton::RecenteredNode;
+using pcl::l1skeleton::RecenteringOptions;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/** Reproducible uniform and normal numbers from the raw 64-bit Mersenne Twister output. */
+class Random
+{
+public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+
+  double
+  uniform() // in (0, 1]
+  {
+    return (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
+  }
+
+  double
+  normal() // Box-Muller
+  {
+    const double radius = std::sqrt(-2.0 * std::log(uniform()));
+    return radius * std::cos(2.0 * kPi * uniform());
+  }
+
+private:
+  std::mt19937_64 engine_;
+};
+
+/** The obvious radius search: test every point. Optionally reports the neighbours in
+ *  reverse order, to check that the result does not depend on the search order. */
+class BruteForceSearch : public NeighborSearch
+{
+public:
+  explicit BruteForceSearch(const Points& points, bool reversed = false)
+  : points_(points), reversed_(reversed)
+  {}
+
+  void
+  radiusSearch(const Eigen::Vector3d& query,
+               double radius,
+               std::vector<int>& indices,
+               std::vector<double>& sqr_distances) const override
+  {
+    indices.clear();
+    sqr_distances.clear();
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      const double d2 = (points_[i] - query).squaredNorm();
+      if (d2 <= radius * radius) {
+        indices.push_back(static_cast<int>(i));
+        sqr_distances.push_back(d2);
+      }
+    }
+    if (reversed_) {
+      std::reverse(indices.begin(), indices.end());
+      std::reverse(sqr_distances.begin(), sqr_distances.end());
+    }
+  }
+
+  std::size_t
+  size() const override
+  {
+    return points_.size();
+  }
+
+private:
+  const Points& points_;
+  bool reversed_;
+};
+
+/** A tube around the line origin + s axis with an elliptic cross-section of semi-axes
+ *  (ra along e1, rb along e2), e1 and e2 completing axis to an orthonormal frame. */
+struct Tube
+{
+  Eigen::Vector3d origin;
+  Eigen::Vector3d axis;
+  Eigen::Vector3d e1, e2;
+  double ra, rb;
+
+  Tube(const Eigen::Vector3d& o, const Eigen::Vector3d& direction, double a, double b)
+  : origin(o), axis(direction.normalized()), ra(a), rb(b)
+  {
+    e1 = axis.unitOrthogonal();
+    e2 = axis.cross(e1);
+  }
+
+  Eigen::Vector3d
+  surface(double s, double theta) const
+  {
+    return origin + s * axis + ra * std::cos(theta) * e1 + rb * std::sin(theta) * e2;
+  }
+
+  /** Distance of p to the axis line. */
+  double
+  axisDistance(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d d = p - origin;
+    return (d - d.dot(axis) * axis).norm();
+  }
+};
+
+/** count random surface points with s in [-half_length, half_length] and theta in
+ *  [theta0, theta1], plus isotropic Gaussian noise. */
+Points
+sampleTube(const Tube& tube,
+           double half_length,
+           double theta0,
+           double theta1,
+           int count,
+           double noise,
+           std::uint64_t seed)
+{
+  Random random(seed);
+  Points points;
+  for (int i = 0; i < count; ++i) {
+    const double s = half_length * (2.0 * random.uniform() - 1.0);
+    const double theta = theta0 + (theta1 - theta0) * random.uniform();
+    points.push_back(tube.surface(s, theta) +
+                     noise * Eigen::Vector3d(random.normal(), random.normal(), random.normal()));
+  }
+  return points;
+}
+
+/** Points on a regular (s, theta) grid; with a multiple of 4 angles the cross-section is
+ *  symmetric under both reflections of the ellipse. */
+Points
+gridTube(const Tube& tube, double half_length, int rings, int angles)
+{
+  Points points;
+  for (int i = 0; i < rings; ++i) {
+    const double s = -half_length + 2.0 * half_length * (i + 0.5) / rings;
+    for (int k = 0; k < angles; ++k)
+      points.push_back(tube.surface(s, 2.0 * kPi * k / angles));
+  }
+  return points;
+}
+
+/** The brute-force cross-section: the points within the search ball and the slab of the
+ *  plane through x normal to t, projected onto that plane, relative to x. */
+std::vector<Eigen::Vector3d>
+crossSection(const Points& cloud,
+             const Eigen::Vector3d& x,
+             const Eigen::Vector3d& t,
+             double h,
+             const RecenteringOptions& options)
+{
+  std::vector<Eigen::Vector3d> section;
+  for (const Eigen::Vector3d& p : cloud) {
+    const Eigen::Vector3d d = p - x;
+    if (d.norm() <= options.search_ratio * h && std::abs(d.dot(t)) < options.slab_ratio * h)
+      section.push_back(d - d.dot(t) * t); // projected onto the plane, relative to x
+  }
+  return section;
+}
+
+double
+medianInPlaneDistance(const std::vector<Eigen::Vector3d>& section)
+{
+  std::vector<double> d;
+  for (const Eigen::Vector3d& p : section)
+    d.push_back(p.norm());
+  if (d.empty())
+    return 0.0;
+  std::sort(d.begin(), d.end());
+  const std::size_t n = d.size();
+  return n % 2 == 1 ? d[n / 2] : 0.5 * (d[n / 2 - 1] + d[n / 2]);
+}
+
+TEST(Recentering, OneSidedScanIsPulledOntoTheAxis)
+{
+  // A single scanner view sees the half of the tube facing it; the contraction leaves the
+  // node off-centre towards the visible side. Noise 1% of r.
+  const double r = 0.37;
+  const Tube tube(Eigen::Vector3d(1.0, -2.0, 0.5), Eigen::Vector3d(0.3, 1.0, 0.2), r, r);
+  const Points cloud = sampleTube(tube, 2.0 * r, -0.5 * kPi, 0.5 * kPi, 3000, 0.01 * r, 11);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1; // off-centre towards the scanner
+  for (const double h : {r, 1.5 * r}) {
+    const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search);
+    SCOPED_TRACE(::testing::Message() << "h = " << h / r << " r");
+    EXPECT_TRUE(node.moved);
+    EXPECT_LT(tube.axisDistance(node.position), 0.05 * r);
+    EXPECT_NEAR(node.radius, r, 0.05 * r);
+    // The node moves within its plane P_x only.
+    EXPECT_NEAR((node.position - x).dot(tube.axis), 0.0, 1e-9 * r);
+  }
+}
+
+TEST(Recentering, ToleratesAnInexactTangent)
+{
+  // The branch direction comes from the skeleton and is off by 10 degrees: the plane cuts
+  // an ellipse of axes r / cos(10 deg) and r centred on the axis, smeared by the slab
+  // (points at distance d from P_x project shifted by d tan(10 deg) <= 0.044 h).
+  const double r = 1.0;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 1.0), r, r);
+  const Points cloud = sampleTube(tube, 2.0 * r, -0.5 * kPi, 0.5 * kPi, 3000, 0.01 * r, 17);
+  const BruteForceSearch search(cloud);
+  const double tilt = 10.0 * kPi / 180.0;
+  for (const Eigen::Vector3d& across : {tube.e1, tube.e2}) {
+    const Eigen::Vector3d tangent = std::cos(tilt) * tube.axis + std::sin(tilt) * across;
+    const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
+    const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tangent, r, cloud, search);
+    EXPECT_TRUE(node.moved);
+    EXPECT_LT(tube.axisDistance(node.position), 0.05 * r);
+    EXPECT_NEAR(node.radius, r / std::sqrt(std::cos(tilt)), 0.05 * r);
+  }
+}
+
+TEST(Recentering, CentredNodeOfAFullTubeStaysPut)
+{
+  // Noise sigma = 1% of r on about 250 section points: the fitted centre scatters by
+  // about sigma sqrt(2 / 250) < 0.001 r; allow 0.01 r.
+  const double r = 2.5;
+  const Tube tube(Eigen::Vector3d(-4.0, 3.0, 10.0), Eigen::Vector3d(-1.0, 0.4, 0.7), r, r);
+  const Points cloud = sampleTube(tube, 2.0 * r, 0.0, 2.0 * kPi, 2000, 0.01 * r, 5);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.5 * r * tube.axis;
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT((node.position - x).norm(), 0.01 * r);
+  EXPECT_NEAR(node.radius, r, 0.01 * r);
+}
+
+TEST(Recentering, EllipticTubeGivesTheGeometricMeanRadius)
+{
+  // Exact points and the exact tangent: every section point lies on the ellipse, so the
+  // fit is exact.
+  const double ra = 1.5, rb = 1.0;
+  const Tube tube(Eigen::Vector3d(0.2, 0.1, -0.3), Eigen::Vector3d(0.0, 0.6, 0.8), ra, rb);
+  const Points cloud = sampleTube(tube, 2.0 * ra, 0.0, 2.0 * kPi, 3000, 0.0, 3);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.3 * tube.e1 - 0.2 * tube.e2;
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search);
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT(tube.axisDistance(node.position), 1e-6);
+  EXPECT_NEAR(node.radius, std::sqrt(ra * rb), 1e-6);
+}
+
+TEST(Recentering, FallsBackToTheCircleWhenTheEllipseIsRejected)
+{
+  // An elliptic tube with the axis ratio capped below its own: the ellipse is refused and
+  // the circle taken. The grid makes the section symmetric under both reflections, so the
+  // best circle is centred on the axis and its radius is the mean distance to the axis.
+  const double ra = 1.5, rb = 1.0;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0), ra, rb);
+  const Points cloud = gridTube(tube, 2.0, 20, 64);
+  const BruteForceSearch search(cloud);
+  RecenteringOptions options;
+  options.max_axis_ratio = 1.2;
+  options.max_rms_ratio = 0.5; // a circle fits this ellipse only roughly
+  const Eigen::Vector3d x = tube.origin + 0.2 * tube.e1 + 0.1 * tube.e2;
+  const RecenteredNode node =
+      pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, options);
+  const std::vector<Eigen::Vector3d> section = crossSection(cloud, x, tube.axis, ra, options);
+  ASSERT_GE(section.size(), 64u);
+  double mean_radius = 0.0;
+  for (const Eigen::Vector3d& p : section)
+    mean_radius += tube.axisDistance(x + p);
+  mean_radius /= static_cast<double>(section.size());
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT(tube.axisDistance(node.position), 1e-6);
+  EXPECT_NEAR(node.radius, mean_radius, 1e-6);
+  EXPECT_GT(std::abs(node.radius - std::sqrt(ra * rb)), 0.01); // not the ellipse's radius
+}
+
+TEST(Recentering, KeepsTheNodeWhenEveryFitIsRejected)
+{
+  // The true centre is 0.6 r away but only 0.1 h of movement is allowed.
+  const double r = 1.0;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 1.0), r, r);
+  const Points cloud = sampleTube(tube, 2.0, -0.5 * kPi, 0.5 * kPi, 2000, 0.0, 8);
+  const BruteForceSearch search(cloud);
+  RecenteringOptions options;
+  options.max_shift_ratio = 0.1;
+  const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
+  const RecenteredNode node =
+      pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search, options);
+  EXPECT_FALSE(node.moved);
+  EXPECT_EQ(node.position, x);
+  EXPECT_NEAR(node.radius,
+              medianInPlaneDistance(crossSection(cloud, x, tube.axis, r, options)),
+              1e-12);
+}
+
+TEST(Recentering, TooFewPointsLeaveTheNodeUnchanged)
+{
+  const double r = 1.0;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 1.0, 0.0), r, r);
+  // 8 exact points on one ring: enough for a fit, fewer than min_points (12).
+  const Points cloud = gridTube(tube, 0.01, 1, 8);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.3 * tube.e1;
+  const RecenteringOptions options;
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  EXPECT_FALSE(node.moved);
+  EXPECT_EQ(node.position, x);
+  EXPECT_NEAR(node.radius,
+              medianInPlaneDistance(crossSection(cloud, x, tube.axis, r, options)),
+              1e-12);
+  EXPECT_GT(node.radius, 0.0);
+
+  // No points at all: radius 0.
+  const Points empty;
+  const BruteForceSearch no_search(empty);
+  const RecenteredNode lone = pcl::l1skeleton::recenterNode(x, tube.axis, r, empty, no_search);
+  EXPECT_FALSE(lone.moved);
+  EXPECT_EQ(lone.position, x);
+  EXPECT_EQ(lone.radius, 0.0);
+}
+
+TEST(Recentering, InvalidArgumentsLeaveTheNodeUnchanged)
+{
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 1.0), 1.0, 1.0);
+  const Points cloud = sampleTube(tube, 2.0, 0.0, 2.0 * kPi, 1000, 0.0, 1);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x(0.3, 0.0, 0.0);
+  RecenteringOptions bad_slab;
+  bad_slab.slab_ratio = 0.0;
+  RecenteringOptions bad_points;
+  bad_points.min_points = 4;
+  EXPECT_FALSE(bad_slab.validate().empty());
+  EXPECT_FALSE(bad_points.validate().empty());
+  EXPECT_TRUE(RecenteringOptions().validate().empty());
+  const RecenteredNode nodes[] = {
+      pcl::l1skeleton::recenterNode(x, Eigen::Vector3d::Zero(), 1.0, cloud, search),
+      pcl::l1skeleton::recenterNode(x, tube.axis, 0.0, cloud, search),
+      pcl::l1skeleton::recenterNode(x, tube.axis, std::nan(""), cloud, search),
+      pcl::l1skeleton::recenterNode(x, tube.axis, 1.0, cloud, search, bad_slab),
+      pcl::l1skeleton::recenterNode(x, tube.axis, 1.0, cloud, search, bad_points)};
+  for (const RecenteredNode& node : nodes) {
+    EXPECT_FALSE(node.moved);
+    EXPECT_EQ(node.position, x);
+  }
+  // The same call with valid arguments does move it (so the cases above test the checks).
+  EXPECT_TRUE(pcl::l1skeleton::recenterNode(x, tube.axis, 1.0, cloud, search).moved);
+}
+
+TEST(Recentering, ResultsAreDeterministic)
+{
+  const double r = 0.8;
+  const Tube tube(Eigen::Vector3d(3.0, 1.0, 2.0), Eigen::Vector3d(1.0, 1.0, 1.0), r, 0.7 * r);
+  const Points cloud = sampleTube(tube, 2.0 * r, -0.6 * kPi, 0.6 * kPi, 2500, 0.02 * r, 21);
+  const BruteForceSearch search(cloud);
+  const BruteForceSearch reversed(cloud, true);
+  const Eigen::Vector3d x = tube.origin + 0.5 * r * tube.e1;
+  const RecenteredNode first = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  const RecenteredNode again = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  // The neighbours in another order give the same bits: the result does not depend on how
+  // the search structure orders its answers.
+  const RecenteredNode other = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, reversed);
+  EXPECT_TRUE(first.moved);
+  for (const RecenteredNode& node : {again, other}) {
+    EXPECT_EQ(node.position, first.position);
+    EXPECT_EQ(node.radius, first.radius);
+    EXPECT_EQ(node.moved, first.moved);
+  }
+}
+
+} // namespace
