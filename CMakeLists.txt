@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
-project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES CXX)
+# C as well: PCL io brings VTK, whose VTK::mpi target needs FindMPI's MPI::MPI_C.
+project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES C CXX)
 
 # L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013) as a PCL-style library.
 set(CMAKE_CXX_STANDARD 17)
@@ -42,9 +43,11 @@ add_library(pcl_l1skeleton::pcl_l1skeleton_headers ALIAS pcl_l1skeleton_headers)
 target_include_directories(pcl_l1skeleton_headers INTERFACE
   $<BUILD_INTERFACE:${LIB_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(pcl_l1skeleton_headers SYSTEM INTERFACE $<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>)
+target_include_directories(pcl_l1skeleton_headers SYSTEM INTERFACE "$<BUILD_INTERFACE:${PCL_INCLUDE_DIRS}>")
+# PCL's variables are names that only mean something after find_package(PCL), so they are
+# kept out of the exported interface; pcl_l1skeletonConfig.cmake adds the consumer's own.
 target_link_libraries(pcl_l1skeleton_headers INTERFACE
-  ${PCL_COMMON_LIBRARIES} Eigen3::Eigen Boost::boost)
+  "$<BUILD_INTERFACE:${PCL_COMMON_LIBRARIES}>" Eigen3::Eigen Boost::boost)
 
 # --- core library: the algorithm and its building blocks -----------------------------------
 file(GLOB PCL_L1SKELETON_CORE_SOURCES CONFIGURE_DEPENDS
@@ -56,8 +59,9 @@ file(GLOB PCL_L1SKELETON_CORE_SOURCES CONFIGURE_DEPENDS
   ${LIB_DIR}/src/recentering/*.cpp)
 add_library(pcl_l1skeleton ${PCL_L1SKELETON_CORE_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton ALIAS pcl_l1skeleton)
-target_link_libraries(pcl_l1skeleton
-  PUBLIC pcl_l1skeleton_headers ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
+# FLANN for users who compile the templates for their own point type (pcl::KdTreeFLANN<PointT>).
+target_link_libraries(pcl_l1skeleton PUBLIC pcl_l1skeleton_headers
+  "$<BUILD_INTERFACE:${PCL_SEARCH_LIBRARIES};${PCL_KDTREE_LIBRARIES};$<TARGET_NAME_IF_EXISTS:FLANN::FLANN>>")
 target_compile_options(pcl_l1skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_l1skeleton PRIVATE OpenMP::OpenMP_CXX)
@@ -69,7 +73,7 @@ set_target_properties(pcl_l1skeleton PROPERTIES POSITION_INDEPENDENT_CODE ON
 file(GLOB PCL_L1SKELETON_IO_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/io/*.cpp)
 add_library(pcl_l1skeleton_io ${PCL_L1SKELETON_IO_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton_io ALIAS pcl_l1skeleton_io)
-target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton_headers ${PCL_IO_LIBRARIES})
+target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton_headers "$<BUILD_INTERFACE:${PCL_IO_LIBRARIES}>")
 target_compile_options(pcl_l1skeleton_io PRIVATE ${PCL_L1SKELETON_WARNINGS})
 set_target_properties(pcl_l1skeleton_io PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -83,11 +87,13 @@ target_compile_options(pcl_l1skeleton_synthetic PRIVATE ${PCL_L1SKELETON_WARNING
 set_target_properties(pcl_l1skeleton_synthetic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- command-line tools ---------------------------------------------------------------------
-if(PCL_L1SKELETON_BUILD_TOOLS)
+# Each tool is built once its source exists, so the library configures on its own.
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton.cpp)
   add_executable(pcl_l1_skeleton ${LIB_DIR}/tools/pcl_l1_skeleton.cpp)
   target_link_libraries(pcl_l1_skeleton PRIVATE pcl_l1skeleton_io)
   target_compile_options(pcl_l1_skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
-
+endif()
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_synth.cpp)
   add_executable(pcl_l1_skeleton_synth ${LIB_DIR}/tools/pcl_l1_skeleton_synth.cpp)
   target_link_libraries(pcl_l1_skeleton_synth PRIVATE pcl_l1skeleton_synthetic pcl_l1skeleton_io)
   target_compile_options(pcl_l1_skeleton_synth PRIVATE ${PCL_L1SKELETON_WARNINGS})
@@ -98,3 +104,59 @@ if(PCL_L1SKELETON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- installation: headers, libraries, tools and a CMake package ---------------------------
+# find_package(pcl_l1skeleton) then gives the pcl_l1skeleton:: targets that the ALIASes above
+# give in-tree, so a consumer's CMake reads the same in both cases.
+include(CMakePackageConfigHelpers)
+set(PCL_L1SKELETON_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_l1skeleton)
+
+# The whole tree, impl/*.hpp included: users of their own point type compile the templates.
+install(DIRECTORY ${LIB_DIR}/include/pcl_l1skeleton DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Destinations are GNUInstallDirs' (lib, bin), the defaults of install(TARGETS).
+install(TARGETS pcl_l1skeleton_headers pcl_l1skeleton pcl_l1skeleton_io pcl_l1skeleton_synthetic
+  EXPORT pcl_l1skeletonTargets)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth)
+  if(TARGET ${tool})
+    # Finds our shared libraries in the prefix when built with BUILD_SHARED_LIBS.
+    set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+    install(TARGETS ${tool})
+  endif()
+endforeach()
+install(EXPORT pcl_l1skeletonTargets NAMESPACE pcl_l1skeleton::
+  DESTINATION ${PCL_L1SKELETON_CMAKE_DIR})
+
+# A static core carries its private OpenMP link into the export as $<LINK_ONLY:...>, so the
+# consumer must find OpenMP too; a shared core hides it.
+get_target_property(PCL_L1SKELETON_CORE_TYPE pcl_l1skeleton TYPE)
+if(OpenMP_CXX_FOUND AND PCL_L1SKELETON_CORE_TYPE STREQUAL "STATIC_LIBRARY")
+  set(PCL_L1SKELETON_NEEDS_OPENMP ON)
+else()
+  set(PCL_L1SKELETON_NEEDS_OPENMP OFF)
+endif()
+# A sanitized library makes sanitized users: they need the sanitizer runtimes, and their code
+# must be compiled the same way because Eigen's aligned allocation changes under ASan
+# (__SANITIZE_ADDRESS__ in Eigen/src/Core/util/Memory.h), so a cloud allocated in our code
+# and freed in theirs would otherwise be a bad free.
+if(PCL_L1SKELETON_SANITIZE)
+  target_compile_options(pcl_l1skeleton_headers INTERFACE
+    $<INSTALL_INTERFACE:-fsanitize=address,undefined;-fno-omit-frame-pointer>)
+  target_link_options(pcl_l1skeleton_headers INTERFACE
+    $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
+
+configure_package_config_file(cmake/pcl_l1skeletonConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/pcl_l1skeletonConfig.cmake
+  INSTALL_DESTINATION ${PCL_L1SKELETON_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcl_l1skeletonConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/pcl_l1skeletonConfig.cmake
+  ${PROJECT_BINARY_DIR}/pcl_l1skeletonConfigVersion.cmake
+  DESTINATION ${PCL_L1SKELETON_CMAKE_DIR})
+
+# package.xml in share/<name> lets catkin find the package; colcon (ament) looks for the
+# empty marker file named after the package in the resource index.
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_l1skeleton)
+file(WRITE ${PROJECT_BINARY_DIR}/ament_index/pcl_l1skeleton "")
+install(FILES ${PROJECT_BINARY_DIR}/ament_index/pcl_l1skeleton
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/ament_index/resource_index/packages)
