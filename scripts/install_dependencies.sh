@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libpcl-dev libeigen3-dev libboost-dev libboost-graph-dev libflann-dev
   libgtest-dev googletest
+  python3-catkin-pkg
 )
 
 missing=()

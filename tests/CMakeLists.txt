@@ -29,3 +29,26 @@ pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+
+# --- packaging: the installed CMake package and the ROS package manifest ---------------------
+# Installs this build tree into a temporary prefix and builds tests/package/downstream against
+# it. Needs the whole build (cmake --build) done first, as any install does.
+set(PCL_L1SKELETON_BUILT_TOOLS)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth)
+  if(TARGET ${tool})
+    list(APPEND PCL_L1SKELETON_BUILT_TOOLS ${tool})
+  endif()
+endforeach()
+add_test(NAME package_install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh
+    ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PCL_L1SKELETON_BUILT_TOOLS})
+# It builds with -j2 itself.
+set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 600 PROCESSORS 2)
+
+# catkin_pkg comes from Debian's python3-catkin-pkg, so the system interpreter is preferred to
+# one earlier on PATH (pyenv, a venv) that would not see it.
+find_program(PCL_L1SKELETON_SYSTEM_PYTHON3 python3 HINTS /usr/bin)
+add_test(NAME package_xml
+  COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package_xml.py
+    ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_NAME} ${PROJECT_VERSION})
+set_tests_properties(package_xml PROPERTIES LABELS package TIMEOUT 60)

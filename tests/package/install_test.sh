@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Installs a pcl_l1skeleton build tree into a temporary prefix, checks the installed files,
+# then configures, builds and runs the projects tests/package/downstream and downstream_io
+# against that prefix with CMAKE_PREFIX_PATH as their only setting. The temporary folder is
+# removed on any exit.
+#
+# usage: install_test.sh <cmake> <build dir> <source dir> <tool>...
+#   <tool>... the command-line tools the build made, which must be installed in bin/
+set -euo pipefail
+
+if [ $# -lt 3 ]; then
+  echo "usage: $0 <cmake> <build dir> <source dir> <tool>..." >&2
+  exit 2
+fi
+cmake=$1
+build=$2
+source=$3
+shift 3
+tools=("$@")
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/pcl_l1skeleton_package.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+
+fail() {
+  echo "install_test: FAIL: $*" >&2
+  exit 1
+}
+
+# Runs a command quietly, showing its output only when it fails.
+run() {
+  local log=$tmp/log
+  if ! "$@" >"$log" 2>&1; then
+    cat "$log" >&2
+    fail "command failed: $*"
+  fi
+}
+
+echo "install_test: installing $build into $prefix"
+run "$cmake" --install "$build" --prefix "$prefix"
+
+# Every public header, impl/*.hpp included, installed unchanged.
+count=0
+while IFS= read -r -d '' header; do
+  relative=${header#"$source/pcl_l1skeleton/include/"}
+  cmp -s "$header" "$prefix/include/$relative" || fail "header $relative not installed"
+  count=$((count + 1))
+done < <(find "$source/pcl_l1skeleton/include/pcl_l1skeleton" -type f -print0)
+[ "$count" -gt 0 ] || fail "no header found under $source/pcl_l1skeleton/include"
+
+package_dir=$prefix/lib/cmake/pcl_l1skeleton
+for file in pcl_l1skeletonConfig.cmake pcl_l1skeletonConfigVersion.cmake pcl_l1skeletonTargets.cmake; do
+  [ -f "$package_dir/$file" ] || fail "$package_dir/$file missing"
+done
+# An installed package must not point back into the build or the source tree.
+if grep -rlF -e "$build" -e "$source" "$package_dir" >/dev/null; then
+  grep -rnF -e "$build" -e "$source" "$package_dir" >&2
+  fail "the installed CMake package refers to the build or source tree"
+fi
+
+cmp -s "$source/package.xml" "$prefix/share/pcl_l1skeleton/package.xml" ||
+  fail "share/pcl_l1skeleton/package.xml missing or different from package.xml"
+marker=$prefix/share/ament_index/resource_index/packages/pcl_l1skeleton
+[ -f "$marker" ] && [ ! -s "$marker" ] || fail "ament index marker $marker missing or not empty"
+
+for tool in "${tools[@]}"; do
+  [ -x "$prefix/bin/$tool" ] || fail "tool $tool not installed in bin/"
+done
+
+# Configures tests/package/<project> (again, when already done), checks that it found the
+# package in the prefix, then builds the programs given and runs each.
+downstream() {
+  local project=$1
+  shift
+  local binary=$tmp/$project
+  echo "install_test: configuring $project"
+  run "$cmake" -S "$source/tests/package/$project" -B "$binary" -DCMAKE_PREFIX_PATH="$prefix"
+  local found
+  found=$(sed -n 's/^pcl_l1skeleton_DIR:PATH=//p' "$binary/CMakeCache.txt")
+  [ "$found" = "$package_dir" ] || fail "$project found pcl_l1skeleton in '$found', not in $package_dir"
+  echo "install_test: building $project: $*"
+  run "$cmake" --build "$binary" --target "$@" -j2
+  mkdir -p "$tmp/scratch"
+  local program
+  for program in "$@"; do
+    echo "install_test: running $project/$program"
+    "$binary/$program" "$tmp/scratch" || fail "$project/$program failed"
+  done
+}
+
+# The headers program alone first: it needs nothing but the installed headers and PCL
+# common, so a failure there is the package's, not the algorithm's.
+downstream downstream headers_app
+downstream downstream_io io_app
+downstream downstream skeleton_app custom_point_app
+echo "install_test: ok"
