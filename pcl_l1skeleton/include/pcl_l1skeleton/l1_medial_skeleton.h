@@ -378,5 +378,13 @@ protected:
 } // namespace pcl
 
 #if defined(PCL_NO_PRECOMPILE) || defined(PCL_L1SKELETON_NO_PRECOMPILE)
+// A custom point type also needs PCL's own templates (PCLBase, the KdTree search) compiled
+// for it; with PCL_NO_PRECOMPILE PCL's headers include them themselves.
+#if !defined(PCL_NO_PRECOMPILE)
+#include <pcl/impl/pcl_base.hpp>
+#include <pcl/kdtree/impl/kdtree_flann.hpp>
+#include <pcl/search/impl/kdtree.hpp>
+#include <pcl/search/impl/search.hpp>
+#endif
 #include <pcl_l1skeleton/impl/l1_medial_skeleton.hpp>
 #endif
