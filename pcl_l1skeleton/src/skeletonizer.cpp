@@ -12,6 +12,7 @@
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
+#include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
 
 
@@ -268,6 +269,9 @@ skeletonize(const Points& q,
   result.radius.resize(g.nodes.size());
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     result.radius[v] = inside.localRadius(g.nodes[v]);
+  // Section 4.4: re-centering, which also measures the thickness.
+  if (p.recentering)
+    recenterSkeleton(g, result.radius, q, search, h0, RecenteringOptions{}, p.threads);
   result.num_branches = classifyNodes(g, result.type, result.branch);
   result.point_to_node = mapPointsToNodes(q, g, result.radius, h0);
   result.graph = std::move(g);

@@ -1,0 +1,74 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/graph/branch_resampling.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+#include <pcl_l1skeleton/recentering/recenter_skeleton.h>
+
+#include <algorithm>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// The fit looks at the cross-section within search_ratio times this many local radii, so
+// that a node off-centre towards the seen side of a tube still reaches the far rim.
+constexpr double kScalePerRadius = 1.5;
+} // namespace
+
+int
+recenterSkeleton(Graph& g,
+                 std::vector<double>& radius,
+                 const Points& points,
+                 const NeighborSearch& search,
+                 double min_scale,
+                 const RecenteringOptions& options,
+                 int threads)
+{
+  const auto adj = adjacency(g);
+  const auto n = static_cast<std::ptrdiff_t>(g.nodes.size());
+  std::vector<RecenteredNode> fitted(g.nodes.size());
+  std::vector<char> tried(g.nodes.size(), 0);
+  const int nthreads = resolveThreads(threads);
+  (void)nthreads;
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 8) if (n > 64)
+  for (std::ptrdiff_t v = 0; v < n; ++v) {
+    const auto& nb = adj[static_cast<std::size_t>(v)];
+    if (nb.size() != 2)
+      continue;
+    const Eigen::Vector3d tangent = g.nodes[static_cast<std::size_t>(nb[1])] - g.nodes[static_cast<std::size_t>(nb[0])];
+    if (tangent.norm() <= 0.0)
+      continue;
+    const double scale = std::max(min_scale, kScalePerRadius * radius[static_cast<std::size_t>(v)]);
+    fitted[static_cast<std::size_t>(v)] =
+        recenterNode(g.nodes[static_cast<std::size_t>(v)], tangent.normalized(), scale, points, search, options);
+    tried[static_cast<std::size_t>(v)] = 1;
+  }
+  int moved = 0;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    if (tried[v] && fitted[v].moved) {
+      g.nodes[v] = fitted[v].position;
+      if (fitted[v].radius > 0.0)
+        radius[v] = fitted[v].radius;
+      ++moved;
+    }
+
+  // "... and then the curved branch is smoothed" (Section 4.4): one pass per branch.
+  const BranchChains branches = decomposeBranches(g);
+  for (std::size_t b = 0; b < branches.chains.size(); ++b) {
+    const auto& chain = branches.chains[b];
+    Points poly;
+    for (const int v : chain)
+      poly.push_back(g.nodes[static_cast<std::size_t>(v)]);
+    smoothPolyline(poly, branches.closed[b] != 0, 1);
+    for (std::size_t k = 0; k < chain.size(); ++k)
+      g.nodes[static_cast<std::size_t>(chain[k])] = poly[k];
+  }
+  return moved;
+}
+
+} // namespace l1skeleton
+} // namespace pcl
