@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES CXX)
+project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES C CXX)
 
 # L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013) as a PCL-style library.
 set(CMAKE_CXX_STANDARD 17)
