@@ -116,7 +116,7 @@ const float expected_xyz[4][3] = {
     {1.5f, -2.25f, 3.0f}, {-0.125f, 1e-3f, 12345.678f}, {4e6f, -7.0f, 0.0f}, {0.1f, 0.2f, 0.3f}};
 
 /** Vertices like a PCL-written scan (corn.ply): rgb, normals, curvature, then a camera
- *  element after the vertices. */
+ *  element and faces (a list property) after the vertices. */
 std::string
 scanLikeFile(Encoding encoding)
 {
@@ -134,7 +134,8 @@ scanLikeFile(Encoding encoding)
   for (const char* name : camera_floats)
     header += std::string("property float ") + name + "\n";
   header += "property int viewportx\nproperty int viewporty\nproperty float k1\n"
-            "property float k2\nend_header\n";
+            "property float k2\nelement face 2\nproperty list uchar int vertex_indices\n"
+            "end_header\n";
   PlyData data(encoding);
   for (int i = 0; i < 4; ++i) {
     data.put("float", expected_xyz[i][0]).put("float", expected_xyz[i][1]);
@@ -146,6 +147,8 @@ scanLikeFile(Encoding encoding)
   for (int k = 0; k < 17; ++k)
     data.put("float", 0.5 * k);
   data.put("int", 640).put("int", 480).put("float", 0.0).put("float", 0.0).row();
+  data.put("uchar", 3).put("int", 0).put("int", 1).put("int", 2).row();
+  data.put("uchar", 0).row(); // an empty list
   return header + data.bytes();
 }
 

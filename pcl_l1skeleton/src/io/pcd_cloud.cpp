@@ -355,6 +355,8 @@ readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
     return false;
   }
   const std::size_t points = static_cast<std::size_t>(blob.width) * blob.height;
+  if (points == 0)
+    return true; // empty (the caller decides); fromPCLPointCloud2 would index an empty cloud
   if (blob.data.size() < points * blob.point_step) {
     error = "PCL returned less data than the header promises";
     return false;
