@@ -252,12 +252,20 @@ skeletonize(const Points& q,
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     hole_scale[v] = std::max(scales.radius[v], 0.5 * scales.h[v]);
   g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor);
+  const auto report = [&](const char* step) {
+    std::vector<int> comp;
+    PCL_DEBUG("[pcl::L1MedialSkeleton] %s: %zu nodes, %zu edges, %d components, %d loops\n", step,
+              g.nodes.size(), g.edges.size(), connectedComponents(g, comp), independentLoops(g));
+  };
+  report("spanning forest");
   mergeCloseJunctions(g, scales);
   pruneShortSpurs(g, scales, kSpurFactor);
   g = compact(g, scales);
+  report("junctions merged, spurs pruned");
   connectComponents(g, scales, inside);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
+  report("components joined");
   if (g.edges.empty()) {
     error = "the branches found were all too small to form a skeleton";
     return false;

@@ -80,14 +80,18 @@ public:
   bool
   compute(CurveSkeleton& skeleton);
 
-  /** \brief Provide the search method used for neighbourhood queries over the input cloud.
-   *  When none is given, a pcl::search::KdTree is made. compute() calls its setInputCloud. */
+  /** \brief Provide the search method used for neighbourhood queries over the input cloud
+   *  (for instance a pcl::search::KdTree or pcl::search::Octree). compute() calls its
+   *  setInputCloud with the input and the indices.
+   *  When none is given, compute() uses the library's own search: uniform grids over a
+   *  double-precision copy of the points, which return exactly the same neighbours as a
+   *  KdTree and are several times faster for the fixed-radius queries of the contraction. */
   inline void
   setSearchMethod(const KdTreePtr& tree)
   {
     tree_ = tree;
   }
-  /** \brief The search method given by setSearchMethod, or the one made by compute(). */
+  /** \brief The search method given by setSearchMethod (null when none was given). */
   inline KdTreePtr
   getSearchMethod() const
   {

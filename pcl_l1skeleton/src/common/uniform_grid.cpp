@@ -32,7 +32,23 @@ UniformGrid::cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const
 void
 UniformGrid::build(const Points& points, double cell_size)
 {
-  points_ = points;
+  owned_ = points;
+  pts_ = &owned_;
+  index(cell_size);
+}
+
+void
+UniformGrid::buildView(const Points& points, double cell_size)
+{
+  owned_.clear();
+  pts_ = &points;
+  index(cell_size);
+}
+
+void
+UniformGrid::index(double cell_size)
+{
+  const Points& pts = *pts_;
   cell_ = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
   cell_start_.clear();
   sorted_.clear();
@@ -42,7 +58,7 @@ UniformGrid::build(const Points& points, double cell_size)
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(std::numeric_limits<double>::lowest());
   std::size_t finite = 0;
-  for (const auto& p : points_) {
+  for (const auto& p : pts) {
     if (!p.allFinite())
       continue;
     lo = lo.cwiseMin(p);
@@ -67,9 +83,9 @@ UniformGrid::build(const Points& points, double cell_size)
   hashed_ = cells > static_cast<double>(kDenseCellsPerPoint * static_cast<std::int64_t>(finite) +
                                         kDenseCellsConstant);
 
-  std::vector<std::int64_t> key_of(points_.size(), -1);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    const auto& p = points_[i];
+  std::vector<std::int64_t> key_of(pts.size(), -1);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
     if (!p.allFinite())
       continue;
     std::int64_t c[3];
@@ -91,7 +107,7 @@ UniformGrid::build(const Points& points, double cell_size)
       cell_start_[c + 1] += cell_start_[c];
     sorted_.resize(finite);
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < points_.size(); ++i)
+    for (std::size_t i = 0; i < pts.size(); ++i)
       if (key_of[i] >= 0)
         sorted_[fill[static_cast<std::size_t>(key_of[i])]++] = static_cast<int>(i);
     return;
@@ -99,7 +115,7 @@ UniformGrid::build(const Points& points, double cell_size)
 
   // Sparse occupancy: sort the point indices by key (stable: ties by index).
   sorted_.reserve(finite);
-  for (std::size_t i = 0; i < points_.size(); ++i)
+  for (std::size_t i = 0; i < pts.size(); ++i)
     if (key_of[i] >= 0)
       sorted_.push_back(static_cast<int>(i));
   std::stable_sort(sorted_.begin(), sorted_.end(), [&](int a, int b) {
@@ -123,6 +139,7 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
 {
   if (dims_[0] == 0 || !query.allFinite() || !(radius >= 0.0))
     return;
+  const Points& pts = *pts_;
   const double r2 = radius * radius;
   std::int64_t lo[3], hi[3];
   for (int axis = 0; axis < 3; ++axis) {
@@ -149,7 +166,7 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
       }
       for (std::uint32_t s = begin; s < end; ++s) {
         const int idx = sorted_[s];
-        const double d2 = (points_[static_cast<std::size_t>(idx)] - query).squaredNorm();
+        const double d2 = (pts[static_cast<std::size_t>(idx)] - query).squaredNorm();
         if (d2 <= r2) {
           indices.push_back(idx);
           sqr_distances.push_back(d2);
@@ -178,8 +195,11 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
 {
   indices.clear();
   sqr_distances.clear();
-  const std::size_t available = sorted_.size() - ((skip >= 0 && skip < static_cast<int>(points_.size()) &&
-                                                   points_[static_cast<std::size_t>(skip)].allFinite())
+  if (!pts_)
+    return;
+  const Points& pts = *pts_;
+  const std::size_t available = sorted_.size() - ((skip >= 0 && skip < static_cast<int>(pts.size()) &&
+                                                   pts[static_cast<std::size_t>(skip)].allFinite())
                                                       ? 1
                                                       : 0);
   const std::size_t want = std::min<std::size_t>(k > 0 ? static_cast<std::size_t>(k) : 0, available);

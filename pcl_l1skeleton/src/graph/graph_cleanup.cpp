@@ -337,8 +337,12 @@ pruneShortSpurs(Graph& g, const NodeScales& scales, double factor)
       const int d1 = degree[static_cast<std::size_t>(chain.back())];
       if (!((d0 == 1 && d1 >= 3) || (d1 == 1 && d0 >= 3)))
         continue;
-      const int junction = d0 >= 3 ? chain.front() : chain.back();
-      if (chainLength(g, chain) < factor * scales.radius[static_cast<std::size_t>(junction)])
+      const auto junction = static_cast<std::size_t>(d0 >= 3 ? chain.front() : chain.back());
+      const auto tip = static_cast<std::size_t>(d0 >= 3 ? chain.back() : chain.front());
+      // A spur shorter than half the neighbourhood its tip formed in is not resolved at that
+      // scale; the radius alone underestimates where one side of a tube is missing.
+      const double limit = std::max(factor * scales.radius[junction], 0.5 * scales.h[tip]);
+      if (chainLength(g, chain) < limit)
         doomed.push_back(chain);
     }
     if (doomed.empty())

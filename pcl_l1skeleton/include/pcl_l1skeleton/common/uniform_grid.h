@@ -30,6 +30,11 @@ public:
   void
   build(const Points& points, double cell_size);
 
+  /** \brief Build the grid over points without copying them: points must outlive the grid
+   *  and stay unchanged while it is used. */
+  void
+  buildView(const Points& points, double cell_size);
+
   void
   radiusSearch(const Eigen::Vector3d& query,
                double radius,
@@ -39,7 +44,7 @@ public:
   std::size_t
   size() const override
   {
-    return points_.size();
+    return pts_ ? pts_->size() : 0;
   }
 
   void
@@ -76,7 +81,11 @@ private:
              std::vector<int>& indices,
              std::vector<double>& sqr_distances) const;
 
-  Points points_;
+  void
+  index(double cell_size);
+
+  Points owned_;                 // the copy made by build()
+  const Points* pts_ = nullptr;  // the points indexed: owned_ or the caller's
   double cell_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {0, 0, 0};

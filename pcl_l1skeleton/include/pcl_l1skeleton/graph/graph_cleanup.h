@@ -42,7 +42,8 @@ int
 removeShortCycles(Graph& graph, const NodeScales& scales, double factor);
 
 /** \brief Remove spurs: branches from a junction to a free end shorter than factor times
- *  the junction's local radius (bumps of the surface, not limbs).
+ *  the junction's local radius, or than half the radius h at which its tip formed
+ *  (bumps of the surface, not limbs).
  * \return the number of spurs removed */
 int
 pruneShortSpurs(Graph& graph, const NodeScales& scales, double factor);

@@ -3,6 +3,7 @@
  */
 #pragma once
 
+#include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/impl/pcl_search_adapter.hpp>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace pcl
 {
@@ -105,13 +107,19 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
     compact_of_input[static_cast<std::size_t>(used[c])] = static_cast<int>(c);
   }
 
-  if (!tree_) {
-    auto kdtree = pcl::make_shared<pcl::search::KdTree<PointT>>(false);
-    tree_ = kdtree;
+  // The injected search answers over the user's cloud; without one, the library's grids
+  // answer the same queries over the shifted double-precision copy, several times faster
+  // for the many fixed-radius queries of the contraction (tested equal to a KdTree).
+  std::unique_ptr<l1skeleton::NeighborSearch> search;
+  if (tree_) {
+    tree_->setSortedResults(false);
+    tree_->setInputCloud(input_, pcl::make_shared<const pcl::Indices>(used.begin(), used.end()));
+    search = std::make_unique<l1skeleton::PclSearchAdapter<PointT>>(tree_, points, compact_of_input, offset);
   }
-  tree_->setSortedResults(false);
-  tree_->setInputCloud(input_, pcl::make_shared<const pcl::Indices>(used.begin(), used.end()));
-  const l1skeleton::PclSearchAdapter<PointT> search(tree_, points, compact_of_input, offset);
+  else {
+    const double spacing = (hi - lo).norm() / std::cbrt(static_cast<double>(points.size()));
+    search = std::make_unique<l1skeleton::GridSearch>(points, 0.25 * spacing);
+  }
 
   l1skeleton::StateCallback forward;
   pcl::PointCloud<pcl::PointXYZ> shown;
@@ -137,7 +145,7 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
 
   l1skeleton::SkeletonizerResult result;
   std::string error;
-  if (!l1skeleton::skeletonize(points, search, params_, forward, result, error)) {
+  if (!l1skeleton::skeletonize(points, *search, params_, forward, result, error)) {
     PCL_ERROR("[pcl::%s::compute] %s.\n", getClassName().c_str(), error.c_str());
     deinitCompute();
     return false;
