@@ -89,6 +89,16 @@ target_link_libraries(pcl_l1skeleton_synthetic PUBLIC pcl_l1skeleton_headers)
 target_compile_options(pcl_l1skeleton_synthetic PRIVATE ${PCL_L1SKELETON_WARNINGS})
 set_target_properties(pcl_l1skeleton_synthetic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# --- evaluation: skeleton quality against a ground-truth centerline graph ------------------
+file(GLOB PCL_L1SKELETON_EVALUATION_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/evaluation/*.cpp)
+add_library(pcl_l1skeleton_evaluation ${PCL_L1SKELETON_EVALUATION_SOURCES})
+add_library(pcl_l1skeleton::pcl_l1skeleton_evaluation ALIAS pcl_l1skeleton_evaluation)
+# Boost.Graph (connected components) is header-only: Boost::boost, through the headers target.
+target_link_libraries(pcl_l1skeleton_evaluation PUBLIC pcl_l1skeleton_headers Boost::boost)
+target_compile_options(pcl_l1skeleton_evaluation PRIVATE ${PCL_L1SKELETON_WARNINGS})
+set_target_properties(pcl_l1skeleton_evaluation PROPERTIES POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
 # --- command-line tools ---------------------------------------------------------------------
 # Each tool is built once its source exists, so the library configures on its own.
 if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton.cpp)
@@ -118,7 +128,7 @@ set(PCL_L1SKELETON_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_l1skeleton)
 install(DIRECTORY ${LIB_DIR}/include/pcl_l1skeleton DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Destinations are GNUInstallDirs' (lib, bin), the defaults of install(TARGETS).
 install(TARGETS pcl_l1skeleton_headers pcl_l1skeleton pcl_l1skeleton_io pcl_l1skeleton_synthetic
-  EXPORT pcl_l1skeletonTargets)
+  pcl_l1skeleton_evaluation EXPORT pcl_l1skeletonTargets)
 foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth)
   if(TARGET ${tool})
     # Finds our shared libraries in the prefix when built with BUILD_SHARED_LIBS.

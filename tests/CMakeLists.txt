@@ -29,6 +29,7 @@ pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 
 # --- packaging: the installed CMake package and the ROS package manifest ---------------------
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
