@@ -111,6 +111,11 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_synth.
   target_link_libraries(pcl_l1_skeleton_synth PRIVATE pcl_l1skeleton_synthetic pcl_l1skeleton_io)
   target_compile_options(pcl_l1_skeleton_synth PRIVATE ${PCL_L1SKELETON_WARNINGS})
 endif()
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_metrics.cpp)
+  add_executable(pcl_l1_skeleton_metrics ${LIB_DIR}/tools/pcl_l1_skeleton_metrics.cpp)
+  target_link_libraries(pcl_l1_skeleton_metrics PRIVATE pcl_l1skeleton_evaluation pcl_l1skeleton_io)
+  target_compile_options(pcl_l1_skeleton_metrics PRIVATE ${PCL_L1SKELETON_WARNINGS})
+endif()
 
 # --- tests ----------------------------------------------------------------------------------
 if(PCL_L1SKELETON_BUILD_TESTS)
@@ -129,7 +134,7 @@ install(DIRECTORY ${LIB_DIR}/include/pcl_l1skeleton DESTINATION ${CMAKE_INSTALL_
 # Destinations are GNUInstallDirs' (lib, bin), the defaults of install(TARGETS).
 install(TARGETS pcl_l1skeleton_headers pcl_l1skeleton pcl_l1skeleton_io pcl_l1skeleton_synthetic
   pcl_l1skeleton_evaluation EXPORT pcl_l1skeletonTargets)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
   if(TARGET ${tool})
     # Finds our shared libraries in the prefix when built with BUILD_SHARED_LIBS.
     set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

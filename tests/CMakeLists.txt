@@ -30,12 +30,16 @@ pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
+# The end-to-end test runs the tool, so building it builds the tool too.
+if(TARGET pcl_l1_skeleton_metrics AND TARGET test_evaluation_test_metrics_tool)
+  add_dependencies(test_evaluation_test_metrics_tool pcl_l1_skeleton_metrics)
+endif()
 
 # --- packaging: the installed CMake package and the ROS package manifest ---------------------
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
 # it. Needs the whole build (cmake --build) done first, as any install does.
 set(PCL_L1SKELETON_BUILT_TOOLS)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
   if(TARGET ${tool})
     list(APPEND PCL_L1SKELETON_BUILT_TOOLS ${tool})
   endif()
