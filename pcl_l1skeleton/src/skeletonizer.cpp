@@ -17,6 +17,7 @@
 
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -28,6 +29,9 @@ namespace l1skeleton
 {
 namespace
 {
+// Density weights follow the paper down to this many times below the median density; below
+// that a point is taken for an outlier and its weight falls with its density.
+constexpr double kDensityFloorRatio = 4.0;
 // Joints collapse bridge points closer than this fraction of h (Section 4.2, rule i).
 constexpr double kJointRatio = 0.5;
 // Nodes of the final skeleton are spaced at this fraction of h0 along each branch.
@@ -166,6 +170,11 @@ skeletonize(const Points& q,
     error = "all points coincide: the cloud has no extent to skeletonize";
     return false;
   }
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  };
+  const auto t_start = Clock::now();
   const auto n = static_cast<double>(q.size());
   const double h0 =
       p.initial_radius > 0.0 ? p.initial_radius : p.initial_radius_factor * d_bb / std::cbrt(n);
@@ -173,9 +182,13 @@ skeletonize(const Points& q,
   result.h0 = h0;
 
   // Section 4.3: density weights, computed once at h_d.
+  auto t_phase = Clock::now();
   const std::vector<double> weights =
-      p.density_weighting ? computeDensityWeights(q, search, p.density_radius_ratio * h0, p.threads)
-                          : std::vector<double>{};
+      p.density_weighting
+          ? outlierSafeWeights(computeDensities(q, search, p.density_radius_ratio * h0, p.threads),
+                               kDensityFloorRatio)
+          : std::vector<double>{};
+  result.times.density = seconds(t_phase);
 
   // Random samples X (Section 3).
   std::size_t m = p.sample_count > 0 ? static_cast<std::size_t>(p.sample_count)
@@ -199,9 +212,12 @@ skeletonize(const Points& q,
       if (observer)
         observer(s.x, s.label, h, stage, iteration, end);
     };
+    t_phase = Clock::now();
     const int iterations =
         contractAtRadius(q, weights, search, s, h, p, [&](int it) { notify(it, false); });
+    result.times.contraction += seconds(t_phase);
     result.iterations += iterations;
+    t_phase = Clock::now();
     const int nb = detectBranches(s, h, p);
     const int nbr = selectBridgePoints(s, h);
     const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
@@ -209,6 +225,7 @@ skeletonize(const Points& q,
     PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g: %d iterations, %d branches, %d bridges, "
               "%d joints, %d samples removed\n",
               stage, h, iterations, nb, nbr, nj, nr);
+    result.times.branches += seconds(t_phase);
     result.stages = stage + 1;
     notify(iterations, true);
     bool moving = false;
@@ -220,6 +237,7 @@ skeletonize(const Points& q,
   result.h_final = h;
 
   // The explicit graph: chains, bridges and joints, then the clean-up rules.
+  t_phase = Clock::now();
   std::vector<int> sample_of_node;
   Graph g = assembleSampleGraph(s, sample_of_node);
   if (g.edges.empty()) {
@@ -277,12 +295,16 @@ skeletonize(const Points& q,
   result.radius.resize(g.nodes.size());
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     result.radius[v] = inside.localRadius(g.nodes[v]);
+  result.times.graph = seconds(t_phase);
   // Section 4.4: re-centering, which also measures the thickness.
+  t_phase = Clock::now();
   if (p.recentering)
     recenterSkeleton(g, result.radius, q, search, h0, RecenteringOptions{}, p.threads);
+  result.times.recentering = seconds(t_phase);
   result.num_branches = classifyNodes(g, result.type, result.branch);
   result.point_to_node = mapPointsToNodes(q, g, result.radius, h0);
   result.graph = std::move(g);
+  result.times.total = seconds(t_start);
   return true;
 }
 

@@ -25,6 +25,17 @@ using StateCallback = std::function<void(const Points& samples,
                                          int iteration,
                                          bool end_of_stage)>;
 
+/** \brief Wall time of each phase of skeletonize(), in seconds. */
+struct PhaseTimes
+{
+  double density = 0.0;     //!< density weights (Section 4.3)
+  double contraction = 0.0; //!< contraction iterations, Eq. (4) with sigma (Eq. 2)
+  double branches = 0.0;    //!< branch detection and tracing, bridges, joints, clean-up
+  double graph = 0.0;       //!< graph assembly, clean-up, down-sampling and smoothing
+  double recentering = 0.0; //!< re-centering (Section 4.4)
+  double total = 0.0;       //!< everything, including sampling and the point map
+};
+
 /** \brief What skeletonize() returns: the graph in the internal frame and its attributes. */
 struct SkeletonizerResult
 {
@@ -39,6 +50,7 @@ struct SkeletonizerResult
   int stages = 0;                       //!< neighbourhood sizes used
   int iterations = 0;                   //!< contraction iterations over all stages
   int samples = 0;                      //!< samples drawn
+  PhaseTimes times;                     //!< where the time went
 };
 
 /** \brief The whole L1-medial skeleton method on points already in double precision.

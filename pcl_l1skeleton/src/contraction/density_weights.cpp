@@ -5,12 +5,40 @@
 #include <pcl_l1skeleton/common/parallel.h>
 #include <pcl_l1skeleton/contraction/kernel.h>
 
+#include <algorithm>
+
 namespace pcl
 {
 namespace l1skeleton
 {
 std::vector<double>
 computeDensityWeights(const Points& points, const NeighborSearch& search, double h_d, int threads)
+{
+  std::vector<double> weights = computeDensities(points, search, h_d, threads);
+  for (auto& w : weights)
+    w = 1.0 / w;
+  return weights;
+}
+
+std::vector<double>
+outlierSafeWeights(const std::vector<double>& densities, double floor_ratio)
+{
+  std::vector<double> weights(densities.size(), 1.0);
+  if (densities.empty())
+    return weights;
+  std::vector<double> sorted = densities;
+  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double ref = *mid / floor_ratio;
+  for (std::size_t j = 0; j < densities.size(); ++j) {
+    const double d = densities[j];
+    weights[j] = d >= ref ? 1.0 / d : d / (ref * ref);
+  }
+  return weights;
+}
+
+std::vector<double>
+computeDensities(const Points& points, const NeighborSearch& search, double h_d, int threads)
 {
   std::vector<double> weights(points.size(), 1.0);
   const auto n = static_cast<std::ptrdiff_t>(points.size());
@@ -28,7 +56,7 @@ computeDensityWeights(const Points& points, const NeighborSearch& search, double
       for (std::size_t k = 0; k < idx.size(); ++k)
         if (idx[k] != j) // the point itself is not its own neighbour (j' != j)
           density += theta(d2[k], h_d);
-      weights[static_cast<std::size_t>(j)] = 1.0 / density;
+      weights[static_cast<std::size_t>(j)] = density;
     }
   }
   return weights;

@@ -23,5 +23,25 @@ namespace l1skeleton
 std::vector<double>
 computeDensityWeights(const Points& points, const NeighborSearch& search, double h_d, int threads);
 
+/** \brief Outlier-safe density weights: the paper's 1/d_j where d_j >= d_ref, and
+ *  d_j / d_ref^2 below it, with d_ref = median(d) / floor_ratio.
+ *
+ * The paper's weight gives an isolated point (d_j near 1) the pull of tens of surface points:
+ * with 5% uniform outliers the outliers inside a neighbourhood then outweigh the surface
+ * and drag the skeleton off-centre (measured: median centring error 0.6-0.8 of the tube
+ * radius on a torus, Y and helix). Points far sparser than the cloud's typical density are
+ * not an under-sampled surface but noise, so their weight falls to zero with their density,
+ * continuously at d_ref; where the surface is merely sparse (down to 1/floor_ratio of the
+ * median density) the paper's compensation is kept unchanged.
+ * \param[in] densities the d_j (1 + sum of theta), as computeDensities returns them
+ * \param[in] floor_ratio how many times below the median density d_ref lies (> 1)
+ * \return #Q weights */
+std::vector<double>
+outlierSafeWeights(const std::vector<double>& densities, double floor_ratio);
+
+/** \brief The local densities d_j of Section 4.3 themselves (see computeDensityWeights). */
+std::vector<double>
+computeDensities(const Points& points, const NeighborSearch& search, double h_d, int threads);
+
 } // namespace l1skeleton
 } // namespace pcl
