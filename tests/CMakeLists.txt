@@ -27,7 +27,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 pcl_l1skeleton_add_tests(unit pcl_l1skeleton)
 pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
-pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(method pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 # The end-to-end test runs the tool, so building it builds the tool too.

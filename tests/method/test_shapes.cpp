@@ -1,0 +1,71 @@
+/*
+ * Whole-method tests on synthetic scans with known centerlines: topology (components,
+ * loops, junctions) and geometry (coverage of the true centerline, nodes inside the tube),
+ * clean and degraded as scanners degrade data, with the library's defaults only.
+ */
+#include "method_test_utils.h"
+
+#include <tuple>
+
+namespace
+{
+using l1test::syn::Shape;
+
+struct Case
+{
+  Shape shape;
+  const char* degradation;
+};
+
+class ShapeTest : public ::testing::TestWithParam<Case>
+{};
+
+constexpr std::size_t kPoints = 20000;
+
+TEST_P(ShapeTest, TopologyAndGeometryMatchTheTruth)
+{
+  const Case c = GetParam();
+  const l1test::Run run = l1test::skeletonizeShape(c.shape, c.degradation, kPoints);
+  ASSERT_TRUE(run.ok);
+  l1test::expectValidSkeleton(run.skeleton, kPoints);
+  const auto& m = run.metrics;
+  EXPECT_EQ(m.components, 1);
+  EXPECT_EQ(m.loops, m.truth_loops);
+  EXPECT_GE(m.coverage, 0.9) << "fraction of the true centerline within the tube radius of the skeleton";
+  EXPECT_GE(m.precision, 0.9) << "fraction of the skeleton within the tube radius of the truth";
+  EXPECT_GE(l1test::fractionOfNodesInsideTube(run.skeleton, run.truth), 0.95);
+  if (c.shape == Shape::Y) {
+    EXPECT_EQ(m.junctions, 1);
+    EXPECT_EQ(m.ends, 3);
+  }
+}
+
+std::string
+caseName(const ::testing::TestParamInfo<Case>& info)
+{
+  return l1test::syn::shapeName(info.param.shape) + "_" + info.param.degradation;
+}
+
+// Issue 2's shapes: loops 1 (torus), 2 (two rods with rungs), 5 (cube wireframe); the Y's
+// junction; each clean, with 0.5% noise, 5% outliers and a one-sided (half missing) scan.
+INSTANTIATE_TEST_SUITE_P(Shapes,
+                         ShapeTest,
+                         ::testing::Values(Case{Shape::Torus, "clean"},
+                                           Case{Shape::Torus, "noise"},
+                                           Case{Shape::Torus, "outliers"},
+                                           Case{Shape::Torus, "missing"},
+                                           Case{Shape::Ladder, "clean"},
+                                           Case{Shape::Ladder, "noise"},
+                                           Case{Shape::Ladder, "outliers"},
+                                           Case{Shape::Ladder, "missing"},
+                                           Case{Shape::CubeWireframe, "clean"},
+                                           Case{Shape::CubeWireframe, "noise"},
+                                           Case{Shape::CubeWireframe, "outliers"},
+                                           Case{Shape::CubeWireframe, "missing"},
+                                           Case{Shape::Y, "clean"},
+                                           Case{Shape::Y, "noise"},
+                                           Case{Shape::Y, "outliers"},
+                                           Case{Shape::Y, "missing"}),
+                         caseName);
+
+} // namespace
