@@ -92,8 +92,10 @@ set_target_properties(pcl_l1skeleton_synthetic PROPERTIES POSITION_INDEPENDENT_C
 # --- command-line tools ---------------------------------------------------------------------
 # Each tool is built once its source exists, so the library configures on its own.
 if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton.cpp)
-  add_executable(pcl_l1_skeleton ${LIB_DIR}/tools/pcl_l1_skeleton.cpp)
-  target_link_libraries(pcl_l1_skeleton PRIVATE pcl_l1skeleton_io)
+  add_executable(pcl_l1_skeleton ${LIB_DIR}/tools/pcl_l1_skeleton.cpp
+    ${LIB_DIR}/tools/cli_options.cpp ${LIB_DIR}/tools/cli_progress.cpp ${LIB_DIR}/tools/cli_summary.cpp)
+  target_link_libraries(pcl_l1_skeleton PRIVATE pcl_l1skeleton pcl_l1skeleton_io)
+  target_compile_definitions(pcl_l1_skeleton PRIVATE PCL_L1SKELETON_VERSION="${PROJECT_VERSION}")
   target_compile_options(pcl_l1_skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
 endif()
 if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_synth.cpp)
