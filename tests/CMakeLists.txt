@@ -29,6 +29,14 @@ pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+# The cli tests run the built tool: building one of them builds the tool too.
+if(TARGET pcl_l1_skeleton)
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  foreach(source ${cli_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_dependencies(test_cli_${name} pcl_l1_skeleton)
+  endforeach()
+endif()
 
 # --- packaging: the installed CMake package and the ROS package manifest ---------------------
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
