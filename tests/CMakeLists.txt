@@ -34,6 +34,14 @@ pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 if(TARGET pcl_l1_skeleton_metrics AND TARGET test_evaluation_test_metrics_tool)
   add_dependencies(test_evaluation_test_metrics_tool pcl_l1_skeleton_metrics)
 endif()
+# The cli tests run the built tool: building one of them builds the tool too.
+if(TARGET pcl_l1_skeleton)
+  file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  foreach(source ${cli_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_dependencies(test_cli_${name} pcl_l1_skeleton)
+  endforeach()
+endif()
 
 # --- packaging: the installed CMake package and the ROS package manifest ---------------------
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
