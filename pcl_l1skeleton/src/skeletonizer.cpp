@@ -6,9 +6,11 @@
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/density_weights.h>
+#include <pcl_l1skeleton/contraction/point_levels.h>
 #include <pcl_l1skeleton/graph/branch_resampling.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
+#include <pcl_l1skeleton/graph/junction_refinement.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
@@ -32,6 +34,9 @@ namespace
 // Density weights follow the paper down to this many times below the median density; below
 // that a point is taken for an outlier and its weight falls with its density.
 constexpr double kDensityFloorRatio = 4.0;
+// The contraction at radius h reads a subset of Q with about this many points per
+// neighbourhood (PointLevels); below it, the whole input.
+constexpr double kTargetNeighbors = 400.0;
 // Joints collapse bridge points closer than this fraction of h (Section 4.2, rule i).
 constexpr double kJointRatio = 0.5;
 // Nodes of the final skeleton are spaced at this fraction of h0 along each branch.
@@ -202,7 +207,9 @@ skeletonize(const Points& q,
   SampleState s(start);
   result.samples = static_cast<int>(m);
 
-  // Section 4.2: contraction with growing neighbourhoods.
+  // Section 4.2: contraction with growing neighbourhoods, each stage on the coarsest
+  // nested subset of Q that still fills a neighbourhood.
+  const PointLevels levels(q, weights, search, 0.25 * h0, p.seed);
   double h = h0;
   for (int stage = 0; stage < p.max_stages; ++stage) {
     h = h0 + stage * dh;
@@ -213,8 +220,14 @@ skeletonize(const Points& q,
         observer(s.x, s.label, h, stage, iteration, end);
     };
     t_phase = Clock::now();
-    const int iterations =
-        contractAtRadius(q, weights, search, s, h, p, [&](int it) { notify(it, false); });
+    Points moving_positions;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.isMoving(i))
+        moving_positions.push_back(s.x[i]);
+    const int level = levels.levelFor(moving_positions, h, kTargetNeighbors);
+    const int iterations = contractAtRadius(levels.points(level), levels.weights(level),
+                                            levels.search(level), s, h, p,
+                                            [&](int it) { notify(it, false); });
     result.times.contraction += seconds(t_phase);
     result.iterations += iterations;
     t_phase = Clock::now();
@@ -222,16 +235,18 @@ skeletonize(const Points& q,
     const int nbr = selectBridgePoints(s, h);
     const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
     const int nr = removeStraySamples(s, h);
-    PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g: %d iterations, %d branches, %d bridges, "
-              "%d joints, %d samples removed\n",
-              stage, h, iterations, nb, nbr, nj, nr);
+    PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g (input level %d): %d iterations, %d "
+              "branches, %d bridges, %d joints, %d samples removed\n",
+              stage, h, level, iterations, nb, nbr, nj, nr);
     result.times.branches += seconds(t_phase);
     result.stages = stage + 1;
     notify(iterations, true);
-    bool moving = false;
-    for (std::size_t i = 0; i < s.size() && !moving; ++i)
-      moving = s.isMoving(i);
-    if (!moving)
+    // Fewer moving samples than a branch needs can never form one (the paper stops when
+    // all are branch points; a lone bridge would otherwise keep the loop going to d_bb).
+    int moving = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      moving += s.isMoving(i) ? 1 : 0;
+    if (moving < p.min_branch_size)
       break;
   }
   result.h_final = h;
@@ -284,6 +299,9 @@ skeletonize(const Points& q,
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");
+  refineJunctions(g, scales, inside);
+  extendTips(g, scales, q, search);
+  g = compact(g, scales);
   if (g.edges.empty()) {
     error = "the branches found were all too small to form a skeleton";
     return false;

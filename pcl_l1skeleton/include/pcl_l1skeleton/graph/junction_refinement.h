@@ -1,0 +1,44 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+#include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/graph/graph_cleanup.h>
+#include <pcl_l1skeleton/graph/inside_test.h>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Put each junction where its branches meet.
+ *
+ * The L1-median of a neighbourhood that holds a junction lies inside the corner the branches
+ * make, so contracted branches stop short of the junction and round it off (a cube corner is
+ * cut by about h). For every junction, a line is fitted to each incident branch beyond that
+ * rounded part (from h/2 to 3h/2 along it); the junction moves to the point nearest to all
+ * the lines (least squares, held near its old place for lines that are nearly parallel, as
+ * the two halves of a rod at a T), when that point is within h and inside the shape, and the
+ * rounded part of each branch is replaced by a straight edge to it.
+ * \param[in,out] graph the skeleton (nodes of the rounded parts lose their edges)
+ * \param[in] scales per node radius and h
+ * \param[in] inside the test that new edges stay in the shape
+ * \return the number of junctions moved */
+int
+refineJunctions(Graph& graph, const NodeScales& scales, const InsideTest& inside);
+
+/** \brief Extend free ends to the tip of the shape: contracted branches stop about a radius
+ *  or more short of a free end (the L1-median of a neighbourhood at a tip lies behind it).
+ *  An end moves along its branch direction to where the input points ahead of it, within
+ *  1.5 local radii of the branch line and h of the end, end, less one radius (the cap).
+ * \param[in,out] graph the skeleton
+ * \param[in] scales per node radius and h
+ * \param[in] points input points
+ * \param[in] search radius search over points
+ * \return the number of ends moved */
+int
+extendTips(Graph& graph, const NodeScales& scales, const Points& points, const NeighborSearch& search);
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,208 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/graph/junction_refinement.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// The nodes of one branch walked from a node through its neighbour `first`, with the arc
+// length from the start to each, until the next node that is not inside a branch.
+struct Walk
+{
+  std::vector<int> nodes;
+  std::vector<double> arc;
+  bool reached_junction = false;
+};
+
+Walk
+walkBranch(const Graph& g, const std::vector<std::vector<int>>& adj, int start, int first, double max_arc)
+{
+  Walk w;
+  int prev = start, cur = first;
+  double arc = 0.0;
+  for (;;) {
+    arc += (g.nodes[static_cast<std::size_t>(cur)] - g.nodes[static_cast<std::size_t>(prev)]).norm();
+    w.nodes.push_back(cur);
+    w.arc.push_back(arc);
+    const auto& n = adj[static_cast<std::size_t>(cur)];
+    if (n.size() != 2) {
+      w.reached_junction = n.size() > 2;
+      break;
+    }
+    if (arc > max_arc || cur == start)
+      break;
+    const int next = n[0] == prev ? n[1] : n[0];
+    prev = cur;
+    cur = next;
+  }
+  return w;
+}
+
+// Centroid and principal direction of some nodes; false when they do not define a line.
+bool
+fitLine(const Graph& g, const std::vector<int>& nodes, Eigen::Vector3d& centre, Eigen::Vector3d& dir)
+{
+  if (nodes.size() < 2)
+    return false;
+  centre.setZero();
+  for (const int v : nodes)
+    centre += g.nodes[static_cast<std::size_t>(v)];
+  centre /= static_cast<double>(nodes.size());
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  for (const int v : nodes) {
+    const Eigen::Vector3d d = g.nodes[static_cast<std::size_t>(v)] - centre;
+    c += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  if (!(eig.eigenvalues()[2] > 0.0))
+    return false;
+  dir = eig.eigenvectors().col(2).normalized();
+  return true;
+}
+} // namespace
+
+int
+refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
+{
+  int moved = 0;
+  const auto adj = adjacency(g);
+  std::vector<Edge> removed, added;
+  std::set<int> touched; // a node of a rounded part is changed by one junction only
+  for (std::size_t j = 0; j < g.nodes.size(); ++j) {
+    if (adj[j].size() < 3)
+      continue;
+    const double h = scales.h[j];
+    const double begin = 0.5 * h, end = 1.5 * h;
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    std::vector<std::pair<int, Walk>> walks;
+    int lines = 0;
+    for (const int n : adj[j]) {
+      Walk w = walkBranch(g, adj, static_cast<int>(j), n, end);
+      std::vector<int> fit;
+      for (std::size_t k = 0; k < w.nodes.size(); ++k)
+        if (w.arc[k] >= begin && w.arc[k] <= end && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
+          fit.push_back(w.nodes[k]);
+      Eigen::Vector3d c, d;
+      if (fitLine(g, fit, c, d)) {
+        const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - d * d.transpose();
+        a += proj;
+        b += proj * c;
+        ++lines;
+      }
+      walks.emplace_back(n, std::move(w));
+    }
+    if (lines < 2)
+      continue;
+    // Held near the old place where the lines leave a direction free (parallel lines).
+    const double hold = 0.05 * lines;
+    a += hold * Eigen::Matrix3d::Identity();
+    b += hold * g.nodes[j];
+    const Eigen::Vector3d p = a.ldlt().solve(b);
+    if (!p.allFinite() || (p - g.nodes[j]).norm() > h)
+      continue;
+    // Replace the rounded part of each branch (nodes closer than h/2 along it) by one edge.
+    std::vector<std::pair<int, int>> cuts; // (first node kept, last node dropped or -1)
+    bool ok = true;
+    for (const auto& [n, w] : walks) {
+      std::size_t k = 0;
+      while (k < w.nodes.size() && w.arc[k] < begin && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
+        ++k;
+      if (k == w.nodes.size()) {
+        ok = false;
+        break;
+      }
+      for (std::size_t i = 0; i < k; ++i)
+        if (touched.count(w.nodes[i]))
+          ok = false;
+      const int keep = w.nodes[k];
+      if (!inside.segmentInside(p, scales.radius[j], g.nodes[static_cast<std::size_t>(keep)], scales.radius[static_cast<std::size_t>(keep)]))
+        ok = false;
+      cuts.emplace_back(keep, k > 0 ? static_cast<int>(k) : -1);
+    }
+    if (!ok)
+      continue;
+    for (std::size_t c = 0; c < walks.size(); ++c) {
+      const auto& w = walks[c].second;
+      const int dropped = cuts[c].second;
+      if (dropped < 0)
+        continue; // the first node already lies beyond the rounded part
+      int prev = static_cast<int>(j);
+      for (int i = 0; i <= dropped; ++i) {
+        const int v = w.nodes[static_cast<std::size_t>(i)];
+        removed.push_back({std::min(prev, v), std::max(prev, v)});
+        if (i < dropped)
+          touched.insert(v);
+        prev = v;
+      }
+      added.push_back({static_cast<int>(j), cuts[c].first});
+    }
+    g.nodes[j] = p;
+    ++moved;
+  }
+  const std::set<Edge> gone(removed.begin(), removed.end());
+  g.edges.erase(std::remove_if(g.edges.begin(), g.edges.end(), [&](const Edge& e) { return gone.count(e) > 0; }),
+                g.edges.end());
+  g.edges.insert(g.edges.end(), added.begin(), added.end());
+  normalizeEdges(g);
+  return moved;
+}
+
+int
+extendTips(Graph& g, const NodeScales& scales, const Points& points, const NeighborSearch& search)
+{
+  int moved = 0;
+  const auto adj = adjacency(g);
+  std::vector<int> idx;
+  std::vector<double> d2;
+  for (std::size_t e = 0; e < g.nodes.size(); ++e) {
+    if (adj[e].size() != 1)
+      continue;
+    const double h = scales.h[e];
+    const Walk w = walkBranch(g, adj, static_cast<int>(e), adj[e][0], h);
+    std::vector<int> fit{static_cast<int>(e)};
+    std::vector<double> radii;
+    for (std::size_t k = 0; k < w.nodes.size(); ++k)
+      if (adj[static_cast<std::size_t>(w.nodes[k])].size() == 2) {
+        fit.push_back(w.nodes[k]);
+        radii.push_back(scales.radius[static_cast<std::size_t>(w.nodes[k])]);
+      }
+    Eigen::Vector3d c, d;
+    if (radii.empty() || !fitLine(g, fit, c, d))
+      continue;
+    if (d.dot(g.nodes[e] - c) < 0.0)
+      d = -d;
+    // The tube radius from the nodes behind the tip (the tip's own sees only the cap).
+    std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
+    const double r = radii[radii.size() / 2];
+    search.radiusSearch(g.nodes[e], h + r, idx, d2);
+    double reach = 0.0;
+    for (const int j : idx) {
+      const Eigen::Vector3d v = points[static_cast<std::size_t>(j)] - g.nodes[e];
+      const double t = v.dot(d);
+      if (t <= 0.0 || (v - t * d).norm() > 1.5 * r)
+        continue;
+      reach = std::max(reach, t);
+    }
+    const double step = reach - r;
+    if (step > 0.0) {
+      g.nodes[e] += step * d;
+      ++moved;
+    }
+  }
+  return moved;
+}
+
+} // namespace l1skeleton
+} // namespace pcl
