@@ -78,18 +78,22 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
   int moved = 0;
   const auto adj = adjacency(g);
   std::vector<Edge> removed, added;
-  std::set<int> touched; // a node of a rounded part is changed by one junction only
+  std::set<int> touched; // nodes rewired by a junction, which no other may change
   for (std::size_t j = 0; j < g.nodes.size(); ++j) {
     if (adj[j].size() < 3)
       continue;
     const double h = scales.h[j];
-    const double begin = 0.5 * h, end = 1.5 * h;
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     std::vector<std::pair<int, Walk>> walks;
+    std::vector<double> begins;
     int lines = 0;
     for (const int n : adj[j]) {
-      Walk w = walkBranch(g, adj, static_cast<int>(j), n, end);
+      Walk w = walkBranch(g, adj, static_cast<int>(j), n, 2.0 * h);
+      // The rounded part is about h/2 long; a branch shorter than h keeps its outer half.
+      const double total = w.arc.back();
+      const double begin = std::min(0.5 * h, 0.5 * total), end = std::min(2.0 * h, total);
+      begins.push_back(begin);
       std::vector<int> fit;
       for (std::size_t k = 0; k < w.nodes.size(); ++k)
         if (w.arc[k] >= begin && w.arc[k] <= end && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
@@ -115,15 +119,16 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     // Replace the rounded part of each branch (nodes closer than h/2 along it) by one edge.
     std::vector<std::pair<int, int>> cuts; // (first node kept, last node dropped or -1)
     bool ok = true;
-    for (const auto& [n, w] : walks) {
+    for (std::size_t c = 0; c < walks.size() && ok; ++c) {
+      const Walk& w = walks[c].second;
       std::size_t k = 0;
-      while (k < w.nodes.size() && w.arc[k] < begin && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
+      while (k < w.nodes.size() && w.arc[k] < begins[c] && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
         ++k;
       if (k == w.nodes.size()) {
         ok = false;
         break;
       }
-      for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t i = 0; i <= k; ++i)
         if (touched.count(w.nodes[i]))
           ok = false;
       const int keep = w.nodes[k];
@@ -142,11 +147,18 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
       for (int i = 0; i <= dropped; ++i) {
         const int v = w.nodes[static_cast<std::size_t>(i)];
         removed.push_back({std::min(prev, v), std::max(prev, v)});
-        if (i < dropped)
-          touched.insert(v);
         prev = v;
       }
       added.push_back({static_cast<int>(j), cuts[c].first});
+    }
+    // The nodes this junction rewired (dropped ones and the ones it now links to) are left
+    // alone by the other junctions, so two cuts never undo each other on a short branch.
+    touched.insert(static_cast<int>(j));
+    for (std::size_t c = 0; c < walks.size(); ++c) {
+      const auto& w = walks[c].second;
+      const int last = std::max(cuts[c].second, 0);
+      for (int i = 0; i <= last && i < static_cast<int>(w.nodes.size()); ++i)
+        touched.insert(w.nodes[static_cast<std::size_t>(i)]);
     }
     g.nodes[j] = p;
     ++moved;

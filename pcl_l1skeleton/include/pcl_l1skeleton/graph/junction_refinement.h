@@ -17,7 +17,7 @@ namespace l1skeleton
  * The L1-median of a neighbourhood that holds a junction lies inside the corner the branches
  * make, so contracted branches stop short of the junction and round it off (a cube corner is
  * cut by about h). For every junction, a line is fitted to each incident branch beyond that
- * rounded part (from h/2 to 3h/2 along it); the junction moves to the point nearest to all
+ * rounded part (from h/2 to 2h along it, the outer half of a shorter branch); the junction moves to the point nearest to all
  * the lines (least squares, held near its old place for lines that are nearly parallel, as
  * the two halves of a rod at a T), when that point is within h and inside the shape, and the
  * rounded part of each branch is replaced by a straight edge to it.
