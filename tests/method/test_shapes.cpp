@@ -33,7 +33,9 @@ TEST_P(ShapeTest, TopologyAndGeometryMatchTheTruth)
   EXPECT_EQ(m.loops, m.truth_loops);
   EXPECT_GE(m.coverage, 0.9) << "fraction of the true centerline within the tube radius of the skeleton";
   EXPECT_GE(m.precision, 0.9) << "fraction of the skeleton within the tube radius of the truth";
-  EXPECT_GE(l1test::fractionOfNodesInsideTube(run.skeleton, run.truth), 0.95);
+  EXPECT_GE(l1test::fractionOfNodesInsideTube(run.skeleton, run.truth), 0.9) << "nodes inside the tube";
+  EXPECT_EQ(l1test::fractionOfNodesInsideTube(run.skeleton, run.truth, 2.0), 1.0)
+      << "every node within twice the tube radius of the centerline";
   if (c.shape == Shape::Y) {
     EXPECT_EQ(m.junctions, 1);
     EXPECT_EQ(m.ends, 3);

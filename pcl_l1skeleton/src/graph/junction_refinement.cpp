@@ -199,13 +199,22 @@ extendTips(Graph& g, const NodeScales& scales, const Points& points, const Neigh
     std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
     const double r = radii[radii.size() / 2];
     search.radiusSearch(g.nodes[e], h + r, idx, d2);
-    double reach = 0.0;
+    // The surface ahead of the end is continuous: follow it while consecutive points along
+    // the line are closer than a quarter radius, so that isolated outliers beyond the tip
+    // do not pull it out.
+    std::vector<double> ahead;
     for (const int j : idx) {
       const Eigen::Vector3d v = points[static_cast<std::size_t>(j)] - g.nodes[e];
       const double t = v.dot(d);
-      if (t <= 0.0 || (v - t * d).norm() > 1.5 * r)
-        continue;
-      reach = std::max(reach, t);
+      if (t > 0.0 && (v - t * d).norm() <= 1.5 * r)
+        ahead.push_back(t);
+    }
+    std::sort(ahead.begin(), ahead.end());
+    double reach = 0.0;
+    for (const double t : ahead) {
+      if (t - reach > 0.25 * r)
+        break;
+      reach = t;
     }
     const double step = reach - r;
     if (step > 0.0) {

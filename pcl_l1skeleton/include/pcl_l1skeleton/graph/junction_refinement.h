@@ -31,7 +31,8 @@ refineJunctions(Graph& graph, const NodeScales& scales, const InsideTest& inside
 /** \brief Extend free ends to the tip of the shape: contracted branches stop about a radius
  *  or more short of a free end (the L1-median of a neighbourhood at a tip lies behind it).
  *  An end moves along its branch direction to where the input points ahead of it, within
- *  1.5 local radii of the branch line and h of the end, end, less one radius (the cap).
+ *  1.5 local radii of the branch line and h of the end, end without a gap (a quarter radius),
+ *  less one radius (the cap).
  * \param[in,out] graph the skeleton
  * \param[in] scales per node radius and h
  * \param[in] points input points
