@@ -150,6 +150,33 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
     lo[axis] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(a)));
     hi[axis] = std::min<std::int64_t>(dims_[axis] - 1, static_cast<std::int64_t>(std::floor(b)));
   }
+  const auto visitRange = [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t s = begin; s < end; ++s) {
+      const int idx = sorted_[s];
+      const double d2 = (pts[static_cast<std::size_t>(idx)] - query).squaredNorm();
+      if (d2 <= r2) {
+        indices.push_back(idx);
+        sqr_distances.push_back(d2);
+      }
+    }
+  };
+  const double rows = static_cast<double>(hi[1] - lo[1] + 1) * static_cast<double>(hi[2] - lo[2] + 1);
+  if (hashed_ && rows > static_cast<double>(keys_.size())) {
+    // A ball spanning more rows than there are occupied cells (a large radius over sparse
+    // far-apart points, as when the k-nearest search grows its ball): scanning the rows
+    // would cost up to the square of the grid's extent, so test the occupied cells
+    // instead. Keys ascend in the same z, y, x order as the rows, so the order of the
+    // results is the same.
+    for (std::size_t c = 0; c < keys_.size(); ++c) {
+      const std::int64_t key = keys_[c];
+      const std::int64_t ix = key % dims_[0];
+      const std::int64_t iy = (key / dims_[0]) % dims_[1];
+      const std::int64_t iz = key / (dims_[0] * dims_[1]);
+      if (ix >= lo[0] && ix <= hi[0] && iy >= lo[1] && iy <= hi[1] && iz >= lo[2] && iz <= hi[2])
+        visitRange(key_start_[c], key_start_[c + 1]);
+    }
+    return;
+  }
   for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
     for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
       std::uint32_t begin, end;
@@ -164,14 +191,7 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
         begin = key_start_[static_cast<std::size_t>(first - keys_.begin())];
         end = key_start_[static_cast<std::size_t>(last - keys_.begin())];
       }
-      for (std::uint32_t s = begin; s < end; ++s) {
-        const int idx = sorted_[s];
-        const double d2 = (pts[static_cast<std::size_t>(idx)] - query).squaredNorm();
-        if (d2 <= r2) {
-          indices.push_back(idx);
-          sqr_distances.push_back(d2);
-        }
-      }
+      visitRange(begin, end);
     }
 }
 
