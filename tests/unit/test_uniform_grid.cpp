@@ -1,0 +1,286 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * UniformGrid against brute force: radius and k-nearest queries over several sizes, seeds
+ * and cell sizes, in the dense layout and in the hashed one (far-apart clusters), with
+ * NaN points, ties, the skip index, copies and views, and rebuilding.
+ */
+#include <pcl_l1skeleton/common/uniform_grid.h>
+
+#include "unit/unit_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+namespace
+{
+using pcl::l1skeleton::Points;
+using pcl::l1skeleton::UniformGrid;
+using unit::asSortedSet;
+using unit::BruteForceSearch;
+using unit::Random;
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Every radius query of a grid over points gives the brute-force set, distances included
+// (both compute (p - q).squaredNorm(), so they agree exactly).
+void
+expectRadiusMatches(const UniformGrid& grid, const Points& points, const Points& queries,
+                    const std::vector<double>& radii)
+{
+  const BruteForceSearch brute(points);
+  std::vector<int> gi, bi;
+  std::vector<double> gd, bd;
+  for (const auto& q : queries)
+    for (const double r : radii) {
+      grid.radiusSearch(q, r, gi, gd);
+      brute.radiusSearch(q, r, bi, bd);
+      ASSERT_EQ(gi.size(), gd.size());
+      ASSERT_EQ(asSortedSet(gi, gd), asSortedSet(bi, bd))
+          << "query (" << q.transpose() << ") radius " << r;
+    }
+}
+
+// Every kNN query (with and without skip) gives the brute-force list, in order: nearest
+// first, ties by index.
+void
+expectKnnMatches(const UniformGrid& grid, const Points& points, const Points& queries,
+                 const std::vector<int>& ks, Random& rng)
+{
+  const BruteForceSearch brute(points);
+  std::vector<int> gi, bi;
+  std::vector<double> gd, bd;
+  for (const auto& q : queries)
+    for (const int k : ks) {
+      grid.nearestKSearch(q, k, gi, gd);
+      brute.nearestK(q, k, -1, bi, bd);
+      ASSERT_EQ(gi, bi) << "query (" << q.transpose() << ") k " << k;
+      ASSERT_EQ(gd, bd);
+      const int skip = static_cast<int>(rng.index(points.size()));
+      grid.nearestKSearch(q, k, skip, gi, gd);
+      brute.nearestK(q, k, skip, bi, bd);
+      ASSERT_EQ(gi, bi) << "query (" << q.transpose() << ") k " << k << " skip " << skip;
+      ASSERT_EQ(gd, bd);
+    }
+}
+
+Points
+queriesAround(const Points& points, double lo, double hi, std::size_t n, Random& rng)
+{
+  Points q;
+  // Some queries exactly on points (distance 0), some anywhere, some outside the cloud.
+  for (std::size_t i = 0; i < n / 3 && !points.empty(); ++i)
+    q.push_back(points[rng.index(points.size())]);
+  const double margin = 0.5 * (hi - lo);
+  while (q.size() < n)
+    q.push_back(rng.inBox(lo - margin, hi + margin));
+  return q;
+}
+
+TEST(UniformGrid, DenseLayoutMatchesBruteForce)
+{
+  for (const std::size_t n : {1u, 7u, 100u, 700u})
+    for (const std::uint64_t seed : {1u, 2u, 3u})
+      for (const double cell : {0.04, 0.15, 3.0}) {
+        const Points points = unit::boxCloud(n, 0.0, 1.0, seed);
+        UniformGrid grid;
+        grid.build(points, cell);
+        EXPECT_EQ(grid.size(), n);
+        Random rng(seed + 100);
+        const Points queries = queriesAround(points, 0.0, 1.0, 30, rng);
+        expectRadiusMatches(grid, points, queries, {0.0, 1e-3, 0.05, 0.2, cell, 0.7, 5.0});
+        expectKnnMatches(grid, points, queries, {0, 1, 3, 10, static_cast<int>(n) + 5}, rng);
+      }
+}
+
+TEST(UniformGrid, HashedLayoutMatchesBruteForce)
+{
+  // A few points in far-apart clusters with a small cell: the bounding box holds far more
+  // cells than the dense layout allows, so the occupied cells are hashed.
+  for (const std::uint64_t seed : {11u, 12u, 13u, 14u}) {
+    Random rng(seed);
+    Points points;
+    const Eigen::Vector3d centres[] = {{0, 0, 0}, {1000, 0, 0}, {0, 700, -300}, {-500, 250, 900}};
+    for (const auto& c : centres)
+      for (int i = 0; i < 40; ++i)
+        points.push_back(c + rng.inBox(-1.0, 1.0));
+    UniformGrid grid;
+    grid.build(points, 0.05);
+    Points queries = queriesAround(points, -1.0, 1.0, 20, rng);
+    for (const auto& c : centres)
+      for (int i = 0; i < 5; ++i)
+        queries.push_back(c + rng.inBox(-1.5, 1.5));
+    // Far away from everything, between the clusters.
+    queries.push_back({500, 350, 300});
+    expectRadiusMatches(grid, points, queries, {0.0, 0.01, 0.05, 0.3, 1.0, 2.5});
+    expectKnnMatches(grid, points, queries, {1, 5, 39, 41, 200}, rng);
+  }
+}
+
+TEST(UniformGrid, HugeSpreadWithTinyCellStaysCorrect)
+{
+  // The cell grows to keep keys in range: queries must still find exactly the right points.
+  Random rng(5);
+  Points points;
+  for (int i = 0; i < 30; ++i)
+    points.push_back(rng.inBox(-1.0, 1.0));
+  points.push_back({1e9, -1e9, 1e9});
+  points.push_back({-1e9, 1e9, 0.0});
+  UniformGrid grid;
+  grid.build(points, 1e-6);
+  const Points queries = queriesAround(points, -1.0, 1.0, 15, rng);
+  expectRadiusMatches(grid, points, queries, {0.0, 1e-3, 0.5, 3.0});
+  expectKnnMatches(grid, points, queries, {1, 4, 31, 32}, rng);
+}
+
+TEST(UniformGrid, TiesAreBrokenByIndex)
+{
+  // A lattice queried at lattice points and cell centres: many neighbours at equal distance.
+  Points points;
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z)
+        points.emplace_back(x, y, z);
+  // Duplicates too: the same position under several indices.
+  points.emplace_back(2, 2, 2);
+  points.emplace_back(2, 2, 2);
+  Random rng(9);
+  for (const double cell : {0.7, 1.0, 2.0}) {
+    UniformGrid grid;
+    grid.build(points, cell);
+    const Points queries = {{2, 2, 2}, {0, 0, 0}, {1.5, 1.5, 1.5}, {4, 0, 2}, {2.5, 2, 2}};
+    expectKnnMatches(grid, points, queries, {1, 2, 3, 6, 7, 8, 19, 27, 33}, rng);
+    expectRadiusMatches(grid, points, queries, {0.0, 1.0, std::sqrt(2.0), std::sqrt(3.0)});
+  }
+}
+
+TEST(UniformGrid, NaNPointsAreNeverReturned)
+{
+  Points points = unit::boxCloud(200, 0.0, 1.0, 21);
+  std::vector<char> nan(points.size(), 0);
+  for (std::size_t i = 0; i < points.size(); i += 3) {
+    points[i] = Eigen::Vector3d(kNaN, 0.5, 0.5);
+    nan[i] = 1;
+  }
+  points[1] = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  nan[1] = 1;
+  for (const double cell : {0.05, 0.3}) {
+    UniformGrid grid;
+    grid.build(points, cell);
+    EXPECT_EQ(grid.size(), points.size()); // indices keep referring to the input
+    std::vector<int> idx;
+    std::vector<double> d2;
+    grid.radiusSearch({0.5, 0.5, 0.5}, 100.0, idx, d2);
+    EXPECT_EQ(idx.size(), 200u - 68u); // 67 multiples of 3 below 200, and index 1
+    for (const int i : idx)
+      EXPECT_FALSE(nan[static_cast<std::size_t>(i)]) << i;
+    // k larger than the finite points: all finite points, none of the others.
+    grid.nearestKSearch({0.5, 0.5, 0.5}, 1000, idx, d2);
+    EXPECT_EQ(idx.size(), 200u - 68u);
+    for (const int i : idx)
+      EXPECT_FALSE(nan[static_cast<std::size_t>(i)]) << i;
+    // Skipping a NaN point does not cost a neighbour.
+    grid.nearestKSearch({0.5, 0.5, 0.5}, 1000, 0, idx, d2);
+    EXPECT_EQ(idx.size(), 200u - 68u);
+    Random rng(22);
+    expectRadiusMatches(grid, points, queriesAround({}, 0.0, 1.0, 20, rng), {0.01, 0.1, 0.4});
+    expectKnnMatches(grid, points, queriesAround({}, 0.0, 1.0, 20, rng), {1, 5, 50}, rng);
+  }
+}
+
+TEST(UniformGrid, DegenerateInputsGiveEmptyResults)
+{
+  std::vector<int> idx{1, 2};
+  std::vector<double> d2{1.0};
+  UniformGrid unbuilt;
+  unbuilt.radiusSearch({0, 0, 0}, 1.0, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  EXPECT_TRUE(d2.empty());
+  unbuilt.nearestKSearch({0, 0, 0}, 3, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  EXPECT_EQ(unbuilt.size(), 0u);
+
+  UniformGrid empty;
+  empty.build({}, 0.1);
+  empty.nearestKSearch({0, 0, 0}, 3, idx, d2);
+  EXPECT_TRUE(idx.empty());
+
+  const Points all_nan(5, Eigen::Vector3d::Constant(kNaN));
+  UniformGrid nan_grid;
+  nan_grid.build(all_nan, 0.1);
+  nan_grid.radiusSearch({0, 0, 0}, 1e9, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  nan_grid.nearestKSearch({0, 0, 0}, 3, idx, d2);
+  EXPECT_TRUE(idx.empty());
+
+  const Points points = unit::boxCloud(50, 0.0, 1.0, 3);
+  UniformGrid grid;
+  grid.build(points, 0.2);
+  grid.radiusSearch(Eigen::Vector3d(kNaN, 0, 0), 1.0, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  grid.radiusSearch({0.5, 0.5, 0.5}, -1.0, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  grid.radiusSearch({0.5, 0.5, 0.5}, kNaN, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  grid.nearestKSearch(Eigen::Vector3d(kNaN, 0, 0), 3, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  grid.nearestKSearch({0.5, 0.5, 0.5}, -2, idx, d2);
+  EXPECT_TRUE(idx.empty());
+  // A bad cell size falls back to a valid one instead of failing.
+  for (const double cell : {0.0, -1.0, kNaN}) {
+    UniformGrid fallback;
+    fallback.build(points, cell);
+    EXPECT_GT(fallback.cellSize(), 0.0);
+    Random rng(4);
+    expectRadiusMatches(fallback, points, queriesAround(points, 0.0, 1.0, 10, rng), {0.1, 0.5});
+  }
+  // A single point, queried from far away.
+  UniformGrid one;
+  one.build({Eigen::Vector3d(3, 4, 5)}, 0.01);
+  one.nearestKSearch({-100, 50, 7}, 2, idx, d2);
+  ASSERT_EQ(idx.size(), 1u);
+  EXPECT_EQ(idx[0], 0);
+  one.nearestKSearch({-100, 50, 7}, 2, 0, idx, d2);
+  EXPECT_TRUE(idx.empty());
+}
+
+TEST(UniformGrid, BuildCopiesAndBuildViewReferences)
+{
+  Points points = unit::boxCloud(300, 0.0, 1.0, 31);
+  const Points original = points;
+  UniformGrid copy, view;
+  copy.build(points, 0.1);
+  view.buildView(points, 0.1);
+  Random rng(32);
+  const Points queries = queriesAround(original, 0.0, 1.0, 20, rng);
+  expectRadiusMatches(view, original, queries, {0.05, 0.2});
+  expectKnnMatches(view, original, queries, {1, 8}, rng);
+  // Changing the caller's points afterwards does not change the copy.
+  for (auto& p : points)
+    p += Eigen::Vector3d(10, 10, 10);
+  expectRadiusMatches(copy, original, queries, {0.05, 0.2});
+  expectKnnMatches(copy, original, queries, {1, 8}, rng);
+}
+
+TEST(UniformGrid, RebuildForgetsThePreviousPoints)
+{
+  // Hashed first, then dense with other points, then hashed again: nothing stale remains.
+  const Points sparse = {{0, 0, 0}, {500, 0, 0}, {0, 500, 0}, {0, 0, 500}};
+  const Points dense = unit::boxCloud(400, 0.0, 1.0, 41);
+  UniformGrid grid;
+  Random rng(42);
+  grid.build(sparse, 0.01);
+  expectRadiusMatches(grid, sparse, {{0, 0, 0}, {500, 0, 0}}, {0.0, 1.0, 600.0});
+  grid.build(dense, 0.1);
+  EXPECT_EQ(grid.size(), dense.size());
+  expectRadiusMatches(grid, dense, queriesAround(dense, 0.0, 1.0, 20, rng), {0.05, 0.3, 2.0});
+  expectKnnMatches(grid, dense, queriesAround(dense, 0.0, 1.0, 10, rng), {1, 6}, rng);
+  grid.build(sparse, 0.01);
+  EXPECT_EQ(grid.size(), sparse.size());
+  expectRadiusMatches(grid, sparse, {{0.5, 0.5, 0.5}, {0, 500, 0}}, {1.0, 1000.0});
+  expectKnnMatches(grid, sparse, {{250, 250, 0}}, {1, 2, 4}, rng);
+}
+
+} // namespace
