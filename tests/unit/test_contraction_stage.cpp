@@ -1,0 +1,234 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * Contraction at one radius (Section 4.1): frozen branch samples never move, removed
+ * samples take no part, the result does not depend on the thread count, the iteration
+ * count and callback agree, and samples on a noisy cylinder move towards its axis.
+ */
+#include <pcl_l1skeleton/common/grid_search.h>
+#include <pcl_l1skeleton/contraction/contraction_stage.h>
+
+#include "unit/unit_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+using pcl::SampleLabel;
+using pcl::l1skeleton::contractAtRadius;
+using pcl::l1skeleton::GridSearch;
+using pcl::l1skeleton::Parameters;
+using pcl::l1skeleton::Points;
+using pcl::l1skeleton::SampleState;
+using unit::Random;
+
+// Points on the surface of a cylinder of the given radius around the z axis, z in [0, length],
+// with Gaussian radial noise.
+Points
+noisyCylinder(std::size_t n, double radius, double length, double noise, std::uint64_t seed)
+{
+  Random rng(seed);
+  Points p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2.0 * unit::kPi * rng.uniform();
+    const double r = radius + noise * rng.normal();
+    p.emplace_back(r * std::cos(a), r * std::sin(a), rng.uniform(0.0, length));
+  }
+  return p;
+}
+
+double
+meanAxisDistance(const SampleState& s, double z_lo, double z_hi)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.isMoving(i) && s.x[i].z() > z_lo && s.x[i].z() < z_hi) {
+      sum += s.x[i].head<2>().norm();
+      ++count;
+    }
+  return count > 0 ? sum / count : 0.0;
+}
+
+Points
+everyKth(const Points& p, std::size_t k)
+{
+  Points out;
+  for (std::size_t i = 0; i < p.size(); i += k)
+    out.push_back(p[i]);
+  return out;
+}
+
+struct Fixture
+{
+  Points q;
+  std::vector<double> weights;
+  Parameters params;
+};
+
+Fixture
+cylinderFixture(std::uint64_t seed)
+{
+  Fixture f;
+  f.q = noisyCylinder(2500, 1.0, 6.0, 0.02, seed);
+  f.weights.assign(f.q.size(), 1.0 / 20.0);
+  f.params.max_iterations_per_stage = 8;
+  f.params.threads = 1;
+  return f;
+}
+
+TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
+{
+  // Radius 1: a neighbourhood beyond the radius reaches across the tube and pulls the
+  // samples inwards, the more so the larger it is.
+  for (const std::uint64_t seed : {1u, 2u}) {
+    const Fixture f = cylinderFixture(seed);
+    const GridSearch search(f.q, 0.1);
+    for (const double h : {1.5, 3.0}) {
+      SampleState s(everyKth(f.q, 20));
+      const double before = meanAxisDistance(s, 1.0, 5.0);
+      EXPECT_NEAR(before, 1.0, 0.05);
+      int calls = 0, last = 0;
+      const int iterations = contractAtRadius(f.q, f.weights, search, s, h, f.params,
+                                              [&](int it) {
+                                                ++calls;
+                                                EXPECT_EQ(it, last + 1);
+                                                last = it;
+                                              });
+      EXPECT_GE(iterations, 1);
+      EXPECT_LE(iterations, f.params.max_iterations_per_stage);
+      EXPECT_EQ(calls, iterations);
+      const double after = meanAxisDistance(s, 1.0, 5.0);
+      EXPECT_LT(after, before - 0.03) << "seed " << seed << " h " << h;
+      if (h > 2.0) {
+        EXPECT_LT(after, 0.5 * before) << "seed " << seed << " h " << h;
+      }
+      for (const auto& x : s.x)
+        EXPECT_TRUE(x.allFinite());
+    }
+  }
+}
+
+TEST(ContractionStage, FrozenAndRemovedSamplesStayPut)
+{
+  const Fixture f = cylinderFixture(3);
+  const GridSearch search(f.q, 0.1);
+  SampleState s(everyKth(f.q, 25));
+  Random rng(4);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto pick = rng.index(4);
+    if (pick == 0)
+      s.label[i] = SampleLabel::Branch;
+    else if (pick == 1)
+      s.label[i] = SampleLabel::Removed;
+    else if (pick == 2)
+      s.label[i] = SampleLabel::Bridge;
+  }
+  const SampleState before = s;
+  contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, {});
+  int moved = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.isMoving(i))
+      EXPECT_EQ(s.x[i], before.x[i]) << "sample " << i << " is frozen or removed";
+    else
+      moved += s.x[i] != before.x[i];
+    EXPECT_EQ(s.label[i], before.label[i]);
+  }
+  EXPECT_GT(moved, 0); // bridges and non-branch samples do contract
+}
+
+TEST(ContractionStage, RemovedSamplesAreIgnored)
+{
+  // The same moving samples with removed samples interleaved among them, or without them:
+  // the moving samples end at the same places.
+  const Fixture f = cylinderFixture(5);
+  const GridSearch search(f.q, 0.1);
+  const Points base = everyKth(f.q, 30);
+  Points with_removed;
+  std::vector<int> slot; // where each base sample sits in the longer list
+  Random rng(6);
+  for (const auto& p : base) {
+    if (rng.index(3) == 0)
+      with_removed.push_back(p + Eigen::Vector3d(0.05, -0.05, 0.02)); // right beside it
+    slot.push_back(static_cast<int>(with_removed.size()));
+    with_removed.push_back(p);
+  }
+  SampleState plain(base), mixed(with_removed);
+  std::vector<char> is_base(with_removed.size(), 0);
+  for (const int k : slot)
+    is_base[static_cast<std::size_t>(k)] = 1;
+  for (std::size_t i = 0; i < mixed.size(); ++i)
+    if (!is_base[i])
+      mixed.label[i] = SampleLabel::Removed;
+  const int n_plain = contractAtRadius(f.q, f.weights, search, plain, 0.8, f.params, {});
+  const int n_mixed = contractAtRadius(f.q, f.weights, search, mixed, 0.8, f.params, {});
+  EXPECT_EQ(n_plain, n_mixed);
+  for (std::size_t k = 0; k < base.size(); ++k)
+    EXPECT_LT((plain.x[k] - mixed.x[static_cast<std::size_t>(slot[k])]).norm(), 1e-12) << k;
+  for (std::size_t i = 0; i < mixed.size(); ++i)
+    if (!is_base[i]) {
+      EXPECT_EQ(mixed.x[i], with_removed[i]);
+    }
+}
+
+TEST(ContractionStage, ResultDoesNotDependOnThreads)
+{
+  // More moving samples than the size at which the loop runs in parallel.
+  Fixture f = cylinderFixture(7);
+  const GridSearch search(f.q, 0.1);
+  SampleState start(everyKth(f.q, 10));
+  for (std::size_t i = 0; i < start.size(); i += 7)
+    start.label[i] = SampleLabel::Branch;
+  f.params.max_iterations_per_stage = 4;
+  f.params.threads = 1;
+  SampleState one = start;
+  const int n_one = contractAtRadius(f.q, f.weights, search, one, 0.6, f.params, {});
+  for (const int threads : {2, 4}) {
+    f.params.threads = threads;
+    SampleState many = start;
+    EXPECT_EQ(contractAtRadius(f.q, f.weights, search, many, 0.6, f.params, {}), n_one);
+    EXPECT_EQ(many.x, one.x) << threads << " threads";
+  }
+  // Without density weights, and with the Gaussian attraction, too.
+  f.params.attraction_weight = pcl::l1skeleton::AttractionWeight::GaussianMean;
+  f.params.threads = 1;
+  SampleState g1 = start;
+  contractAtRadius(f.q, {}, search, g1, 0.6, f.params, {});
+  f.params.threads = 3;
+  SampleState g3 = start;
+  contractAtRadius(f.q, {}, search, g3, 0.6, f.params, {});
+  EXPECT_EQ(g1.x, g3.x);
+}
+
+TEST(ContractionStage, NothingToMoveRunsNoIteration)
+{
+  const Fixture f = cylinderFixture(8);
+  const GridSearch search(f.q, 0.1);
+  SampleState s(everyKth(f.q, 100));
+  for (auto& l : s.label)
+    l = SampleLabel::Branch;
+  s.label[0] = SampleLabel::Removed;
+  const Points before = s.x;
+  bool called = false;
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, [&](int) { called = true; }), 0);
+  EXPECT_FALSE(called);
+  EXPECT_EQ(s.x, before);
+  SampleState empty;
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, empty, 0.8, f.params, {}), 0);
+}
+
+TEST(ContractionStage, ConvergedSamplesStopEarly)
+{
+  // A generous tolerance stops the stage after the first iteration.
+  Fixture f = cylinderFixture(9);
+  const GridSearch search(f.q, 0.1);
+  f.params.convergence_tolerance = 10.0;
+  f.params.max_iterations_per_stage = 30;
+  SampleState s(everyKth(f.q, 40));
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, {}), 1);
+}
+
+} // namespace
