@@ -136,10 +136,15 @@ traceBranches(const TracingInput& in)
       state[static_cast<std::size_t>(c)] = Used;
 
     // Free candidates lying on the accepted branch duplicate it: they are absorbed.
+    // A point within absorb_radius of a segment is within absorb_radius plus half the
+    // segment of one of its ends, so the samples are searched that much further.
     std::vector<int> absorbed;
+    double longest = 0.0;
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      longest = std::max(longest, (x[static_cast<std::size_t>(chain[k])] - x[static_cast<std::size_t>(chain[k - 1])]).norm());
     if (in.absorb_radius > 0.0)
       for (const int c : chain) {
-        in.search->radiusSearch(x[static_cast<std::size_t>(c)], in.absorb_radius, idx, d2);
+        in.search->radiusSearch(x[static_cast<std::size_t>(c)], in.absorb_radius + 0.5 * longest, idx, d2);
         for (const int a : idx)
           if (state[static_cast<std::size_t>(a)] == Free && (*in.candidate)[static_cast<std::size_t>(a)] &&
               distanceToPolyline(x[static_cast<std::size_t>(a)], x, chain) <= in.absorb_radius) {
