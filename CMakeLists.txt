@@ -13,6 +13,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_L1SKELETON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_L1SKELETON_BUILD_TOOLS "Build the command-line tools" ON)
+option(PCL_L1SKELETON_BUILD_SAMPLES "Build the samples (PCL pipeline; ROS 1 node when found)" ON)
 option(PCL_L1SKELETON_WERROR "Treat compiler warnings as errors" OFF)
 option(PCL_L1SKELETON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -115,6 +116,11 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_metric
   add_executable(pcl_l1_skeleton_metrics ${LIB_DIR}/tools/pcl_l1_skeleton_metrics.cpp)
   target_link_libraries(pcl_l1_skeleton_metrics PRIVATE pcl_l1skeleton_evaluation pcl_l1skeleton_io)
   target_compile_options(pcl_l1_skeleton_metrics PRIVATE ${PCL_L1SKELETON_WARNINGS})
+endif()
+
+# --- samples: a PCL pipeline, and the ROS 1 node when roscpp is found ------------------------
+if(PCL_L1SKELETON_BUILD_SAMPLES)
+  add_subdirectory(samples)
 endif()
 
 # --- tests ----------------------------------------------------------------------------------
