@@ -57,3 +57,20 @@ add_test(NAME package_xml
   COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package_xml.py
     ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_NAME} ${PROJECT_VERSION})
 set_tests_properties(package_xml PROPERTIES LABELS package TIMEOUT 60)
+
+# --- ROS 1 node: its messages without a master, then the node against a real master ----------
+# Without ROS 1 the node test is still registered, and skips (exit 77) saying why.
+if(TARGET l1_skeleton_node)
+  pcl_l1skeleton_add_tests(ros pcl_l1skeleton_ros)
+  add_executable(ros_node_client ros_node/ros_node_client.cpp)
+  target_link_libraries(ros_node_client PRIVATE pcl_l1skeleton_ros pcl_l1skeleton_synthetic
+    GTest::gtest)
+  target_compile_options(ros_node_client PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  set(PCL_L1SKELETON_ROS_NODE_TEST_ARGS $<TARGET_FILE:l1_skeleton_node>
+    $<TARGET_FILE:ros_node_client> ${PCL_L1SKELETON_SYSTEM_PYTHON3})
+else()
+  set(PCL_L1SKELETON_ROS_NODE_TEST_ARGS)
+endif()
+add_test(NAME ros_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_node/run_ros_node_test.sh
+  ${PCL_L1SKELETON_ROS_NODE_TEST_ARGS})
+set_tests_properties(ros_node PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 180)

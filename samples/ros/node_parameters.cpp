@@ -149,7 +149,9 @@ loadParameters(const ::ros::NodeHandle& nh,
 {
   error.clear();
   ParameterReader read(nh, error);
-  Skeleton& s = skeleton;
+  // Applied to copies, so that a failure leaves the caller's skeleton and sizes as they were.
+  Skeleton s = skeleton;
+  MarkerSizes new_sizes = sizes;
   // Each getter is the default: what the skeleton holds before the call.
   read.number("mu", [&] { return s.getMu(); }, [&](double v) { s.setMu(v); });
   read.number("initial_radius", [&] { return s.getInitialRadius(); },
@@ -188,10 +190,10 @@ loadParameters(const ::ros::NodeHandle& nh,
   read.seed("seed", s);
   read.integer("threads", [&] { return s.getNumberOfThreads(); },
                [&](int v) { s.setNumberOfThreads(v); });
-  read.number("line_width", [&] { return sizes.line_width; },
-              [&](double v) { sizes.line_width = v; });
-  read.number("junction_size", [&] { return sizes.junction_size; },
-              [&](double v) { sizes.junction_size = v; });
+  read.number("line_width", [&] { return new_sizes.line_width; },
+              [&](double v) { new_sizes.line_width = v; });
+  read.number("junction_size", [&] { return new_sizes.junction_size; },
+              [&](double v) { new_sizes.junction_size = v; });
   if (!read.ok())
     return false;
 
@@ -200,12 +202,14 @@ loadParameters(const ::ros::NodeHandle& nh,
     error = "invalid parameter in " + nh.getNamespace() + ": " + invalid;
     return false;
   }
-  if (!std::isfinite(sizes.line_width) || sizes.line_width < 0.0 ||
-      !std::isfinite(sizes.junction_size) || sizes.junction_size < 0.0) {
+  if (!std::isfinite(new_sizes.line_width) || new_sizes.line_width < 0.0 ||
+      !std::isfinite(new_sizes.junction_size) || new_sizes.junction_size < 0.0) {
     error = "parameters " + nh.resolveName("line_width") + " and " +
             nh.resolveName("junction_size") + " must be non-negative (0: automatic)";
     return false;
   }
+  skeleton = s;
+  sizes = new_sizes;
   return true;
 }
 

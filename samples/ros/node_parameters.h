@@ -29,8 +29,8 @@ namespace ros1
  *  "gaussian_mean"), seed (a non-negative integer) and threads.
  *  Then the node's own: line_width and junction_size (see MarkerSizes).
  * \param[in] nh the node handle whose namespace holds the parameters (the private one, "~")
- * \param[in,out] skeleton the skeleton to configure
- * \param[out] sizes the marker sizes
+ * \param[in,out] skeleton the skeleton to configure; unchanged when false is returned
+ * \param[in,out] sizes the marker sizes; unchanged when false is returned
  * \param[out] error the first parameter that has the wrong type or an invalid value, named
  *  with its full name, when false is returned
  * \return true when every parameter that is set has the right type and all are valid */
