@@ -8,6 +8,11 @@ packages=(
   libpcl-dev libeigen3-dev libboost-dev libboost-graph-dev libflann-dev
   libgtest-dev googletest
   python3-catkin-pkg
+  # ROS 1 node (samples/ros) and its test against a real master (tests/ros_node)
+  libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libpcl-conversions-dev
+  python3-rosmaster
+  # Other tools read our skeleton files (tests/interop): Open3D the .ply, VTK the .obj
+  python3-open3d python3-vtk9 python3-numpy
 )
 
 missing=()

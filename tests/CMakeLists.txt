@@ -74,3 +74,24 @@ endif()
 add_test(NAME ros_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_node/run_ros_node_test.sh
   ${PCL_L1SKELETON_ROS_NODE_TEST_ARGS})
 set_tests_properties(ros_node PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# --- other tools read our skeleton files: Open3D the .ply, VTK the .obj (tests/interop) ----
+add_executable(write_interop_skeleton interop/write_interop_skeleton.cpp)
+target_link_libraries(write_interop_skeleton PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+  pcl_l1skeleton_synthetic)
+target_compile_options(write_interop_skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
+# Debian's interpreter: the Open3D and VTK modules are Debian's (python3-open3d, python3-vtk9).
+add_test(NAME interop_skeleton_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_interop_test.sh
+    $<TARGET_FILE:write_interop_skeleton> ${PCL_L1SKELETON_SYSTEM_PYTHON3}
+    ${CMAKE_CURRENT_SOURCE_DIR}/interop/read_skeleton_files.py)
+set_tests_properties(interop_skeleton_files PROPERTIES LABELS interop SKIP_RETURN_CODE 77
+  TIMEOUT 120)
+
+# --- the PCL pipeline sample, run on a synthetic Y ---------------------------------------------
+if(TARGET pcl_pipeline_example AND TARGET pcl_l1_skeleton_synth)
+  add_test(NAME sample_pcl_pipeline
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/samples/run_pcl_pipeline_example.sh
+      $<TARGET_FILE:pcl_l1_skeleton_synth> $<TARGET_FILE:pcl_pipeline_example>)
+  set_tests_properties(sample_pcl_pipeline PROPERTIES LABELS samples TIMEOUT 120)
+endif()
