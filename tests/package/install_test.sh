@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs a pcl_l1skeleton build tree into a temporary prefix, checks the installed files,
-# then configures, builds and runs the projects tests/package/downstream and downstream_io
-# against that prefix with CMAKE_PREFIX_PATH as their only setting. The temporary folder is
-# removed on any exit.
+# then configures, builds and runs the projects tests/package/downstream, downstream_io and
+# downstream_pipeline (the PCL pipeline sample) against that prefix with CMAKE_PREFIX_PATH as
+# their only setting. The temporary folder is removed on any exit.
 #
 # usage: install_test.sh <cmake> <build dir> <source dir> <tool>...
 #   <tool>... the command-line tools the build made, which must be installed in bin/
@@ -68,8 +68,8 @@ for tool in "${tools[@]}"; do
 done
 
 # Configures tests/package/<project> (again, when already done), checks that it found the
-# package in the prefix, then builds the programs given and runs each.
-downstream() {
+# package in the prefix, then builds the targets given.
+build_downstream() {
   local project=$1
   shift
   local binary=$tmp/$project
@@ -80,11 +80,18 @@ downstream() {
   [ "$found" = "$package_dir" ] || fail "$project found pcl_l1skeleton in '$found', not in $package_dir"
   echo "install_test: building $project: $*"
   run "$cmake" --build "$binary" --target "$@" -j2
+}
+
+# Builds the programs given in tests/package/<project> and runs each with a scratch folder.
+downstream() {
+  local project=$1
+  build_downstream "$@"
+  shift
   mkdir -p "$tmp/scratch"
   local program
   for program in "$@"; do
     echo "install_test: running $project/$program"
-    "$binary/$program" "$tmp/scratch" || fail "$project/$program failed"
+    "$tmp/$project/$program" "$tmp/scratch" || fail "$project/$program failed"
   done
 }
 
@@ -93,4 +100,28 @@ downstream() {
 downstream downstream headers_app
 downstream downstream_io io_app
 downstream downstream skeleton_app custom_point_app
+
+# The PCL pipeline sample, compiled against the prefix and run on a scan that the installed
+# synthetic-scan tool writes.
+build_downstream downstream_pipeline pcl_pipeline_example
+if [ -x "$prefix/bin/pcl_l1_skeleton_synth" ]; then
+  mkdir -p "$tmp/scratch"
+  run "$prefix/bin/pcl_l1_skeleton_synth" y "$tmp/scratch/y.pcd" --points 3000
+  echo "install_test: running downstream_pipeline/pcl_pipeline_example"
+  run "$tmp/downstream_pipeline/pcl_pipeline_example" "$tmp/scratch/y.pcd" "$tmp/scratch/y.ply"
+  grep -q "^element edge [1-9]" "$tmp/scratch/y.ply" || fail "the pipeline wrote no edge"
+fi
+
+# The ROS 1 node, when the build made it: where rosrun and roslaunch look (lib/<package>),
+# with its libraries found from there, and its launch file.
+if [ -x "$build/samples/ros/l1_skeleton_node" ]; then
+  node=$prefix/lib/pcl_l1skeleton/l1_skeleton_node
+  [ -x "$node" ] || fail "l1_skeleton_node not installed in lib/pcl_l1skeleton/"
+  if ldd "$node" | grep -q "not found"; then
+    ldd "$node" >&2
+    fail "l1_skeleton_node does not find its libraries in the prefix"
+  fi
+  [ -f "$prefix/share/pcl_l1skeleton/launch/l1_skeleton.launch" ] ||
+    fail "share/pcl_l1skeleton/launch/l1_skeleton.launch missing"
+fi
 echo "install_test: ok"
