@@ -10,7 +10,7 @@ packages=(
   python3-catkin-pkg
   # ROS 1 node (samples/ros) and its test against a real master (tests/ros_node)
   libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libpcl-conversions-dev
-  python3-rosmaster
+  python3-rosmaster python3-roslaunch
   # Other tools read our skeleton files (tests/interop): Open3D the .ply, VTK the .obj
   python3-open3d python3-vtk9 python3-numpy
 )

@@ -40,3 +40,7 @@ set_target_properties(l1_skeleton_node PROPERTIES
   INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS l1_skeleton_node DESTINATION lib/pcl_l1skeleton)
 install(FILES l1_skeleton.launch DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_l1skeleton/launch)
+# rosrun and roslaunch search lib/<package> only in the CMAKE_PREFIX_PATH entries that hold
+# catkin's marker file: the empty one that catkin itself installs at the root of a prefix.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker/.catkin "")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker/.catkin DESTINATION .)

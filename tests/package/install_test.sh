@@ -123,5 +123,18 @@ if [ -x "$build/samples/ros/l1_skeleton_node" ]; then
   fi
   [ -f "$prefix/share/pcl_l1skeleton/launch/l1_skeleton.launch" ] ||
     fail "share/pcl_l1skeleton/launch/l1_skeleton.launch missing"
+  # roslaunch, as a user would call it on the installed package, resolves the launch file to
+  # the installed node with its remapping and parameters (no master needed for that).
+  if command -v roslaunch >/dev/null; then
+    launch=(env CMAKE_PREFIX_PATH="$prefix" ROS_PACKAGE_PATH="$prefix/share"
+      ROS_HOME="$tmp/ros_home" roslaunch)
+    run "${launch[@]}" --args l1_skeleton pcl_l1skeleton l1_skeleton.launch cloud:=/scan
+    grep -qF "$node input:=/scan __name:=l1_skeleton" "$tmp/log" ||
+      { cat "$tmp/log" >&2; fail "roslaunch does not run the installed node"; }
+    run "${launch[@]}" --dump-params pcl_l1skeleton l1_skeleton.launch
+    grep -qF "/l1_skeleton/mu: 0.35" "$tmp/log" ||
+      { cat "$tmp/log" >&2; fail "roslaunch does not give the node its parameters"; }
+    echo "install_test: roslaunch finds the installed node"
+  fi
 fi
 echo "install_test: ok"
