@@ -31,7 +31,9 @@ public:
 
   /** \brief A number (an integer is taken as a double too). */
   void
-  number(const std::string& name, const std::function<double()>& get, const std::function<void(double)>& set)
+  number(const std::string& name,
+         const std::function<double()>& get,
+         const std::function<void(double)>& set)
   {
     XmlRpc::XmlRpcValue value;
     if (!fetch(name, value))
@@ -45,7 +47,9 @@ public:
   }
 
   void
-  integer(const std::string& name, const std::function<int()>& get, const std::function<void(int)>& set)
+  integer(const std::string& name,
+          const std::function<int()>& get,
+          const std::function<void(int)>& set)
   {
     XmlRpc::XmlRpcValue value;
     if (!fetch(name, value))
@@ -57,7 +61,9 @@ public:
   }
 
   void
-  boolean(const std::string& name, const std::function<bool()>& get, const std::function<void(bool)>& set)
+  boolean(const std::string& name,
+          const std::function<bool()>& get,
+          const std::function<void(bool)>& set)
   {
     XmlRpc::XmlRpcValue value;
     if (!fetch(name, value))

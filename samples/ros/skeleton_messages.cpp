@@ -200,7 +200,8 @@ toEdgeMarker(const CurveSkeleton& skeleton,
              const std_msgs::Header& header,
              const MarkerSizes& sizes)
 {
-  visualization_msgs::Marker marker = baseMarker(header, 0, visualization_msgs::Marker::LINE_LIST);
+  visualization_msgs::Marker marker =
+      baseMarker(header, 0, visualization_msgs::Marker::LINE_LIST);
   // For LINE_LIST only scale.x, the line width, is used.
   marker.scale.x = markerSize(sizes.line_width, 0.005, skeleton);
   marker.color.r = 0.1f;

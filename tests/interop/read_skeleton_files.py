@@ -34,11 +34,14 @@ def check(condition, message):
 
 
 def compare(reader, points, lines, nodes, edges):
-    check(points.shape == nodes.shape, f"{reader}: {points.shape[0]} points, expected {nodes.shape[0]}")
-    check(lines.shape == edges.shape, f"{reader}: {lines.shape[0]} lines, expected {edges.shape[0]}")
+    check(points.shape == nodes.shape,
+          f"{reader}: {points.shape[0]} points, expected {nodes.shape[0]}")
+    check(lines.shape == edges.shape,
+          f"{reader}: {lines.shape[0]} lines, expected {edges.shape[0]}")
     # Read as float32 by us, as double or float by them: back to float32, they must be equal.
     bad = np.flatnonzero(np.any(points.astype(np.float32) != nodes, axis=1))
-    check(bad.size == 0, f"{reader}: node {bad[:1]} reads {points[bad[:1]]}, expected {nodes[bad[:1]]}")
+    check(bad.size == 0,
+          f"{reader}: node {bad[:1]} reads {points[bad[:1]]}, expected {nodes[bad[:1]]}")
     check(np.array_equal(lines, edges), f"{reader}: lines differ from the edges, first rows "
           f"{lines[:3].tolist()} vs {edges[:3].tolist()}")
     print(f"{reader}: {points.shape[0]} points and {lines.shape[0]} lines as written")

@@ -67,7 +67,8 @@ fail() {
 }
 
 # A port that is free now on the loopback interface (the master binds it right after).
-port=$("$python" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+port=$("$python" -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0))
+print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
 # ROS_IP on the loopback makes the master and the nodes bind 127.0.0.1 only.
 export ROS_IP=127.0.0.1

@@ -33,7 +33,8 @@ header() { sed -n "s/^element $1 //p" "$tmp/y_skeleton.ply"; }
 [ "$(value edges)" = "$(header edge)" ] || fail "edges differs from the PLY's edge count"
 [ "$(value junctions)" = 1 ] || fail "the Y's skeleton has $(value junctions) junctions, not 1"
 # Junction labels (3) in the PLY: the 5th column of the vertex rows.
-labels=$(awk '/^end_header/ { body = 1; next } body && NF == 6 && $5 == 3' "$tmp/y_skeleton.ply" | wc -l)
+labels=$(awk '/^end_header/ { body = 1; next } body && NF == 6 && $5 == 3' \
+  "$tmp/y_skeleton.ply" | wc -l)
 [ "$labels" = 1 ] || fail "the PLY has $labels junction nodes, not 1"
 
 # Leaf size 0 skips the filter.
