@@ -65,3 +65,41 @@ add_test(NAME package_xml
   COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package_xml.py
     ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_NAME} ${PROJECT_VERSION})
 set_tests_properties(package_xml PROPERTIES LABELS package TIMEOUT 60)
+
+# --- ROS 1 node: its messages without a master, then the node against a real master ----------
+# Without ROS 1 the node test is still registered, and skips (exit 77) saying why.
+if(TARGET l1_skeleton_node)
+  pcl_l1skeleton_add_tests(ros pcl_l1skeleton_ros)
+  add_executable(ros_node_client ros_node/ros_node_client.cpp)
+  target_link_libraries(ros_node_client PRIVATE pcl_l1skeleton_ros pcl_l1skeleton_synthetic
+    GTest::gtest)
+  target_compile_options(ros_node_client PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  set(PCL_L1SKELETON_ROS_NODE_TEST_ARGS $<TARGET_FILE:l1_skeleton_node>
+    $<TARGET_FILE:ros_node_client> ${PCL_L1SKELETON_SYSTEM_PYTHON3})
+else()
+  set(PCL_L1SKELETON_ROS_NODE_TEST_ARGS)
+endif()
+add_test(NAME ros_node COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros_node/run_ros_node_test.sh
+  ${PCL_L1SKELETON_ROS_NODE_TEST_ARGS})
+set_tests_properties(ros_node PROPERTIES LABELS ros SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# --- other tools read our skeleton files: Open3D the .ply, VTK the .obj (tests/interop) ----
+add_executable(write_interop_skeleton interop/write_interop_skeleton.cpp)
+target_link_libraries(write_interop_skeleton PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+  pcl_l1skeleton_synthetic)
+target_compile_options(write_interop_skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
+# Debian's interpreter: the Open3D and VTK modules are Debian's (python3-open3d, python3-vtk9).
+add_test(NAME interop_skeleton_files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/run_interop_test.sh
+    $<TARGET_FILE:write_interop_skeleton> ${PCL_L1SKELETON_SYSTEM_PYTHON3}
+    ${CMAKE_CURRENT_SOURCE_DIR}/interop/read_skeleton_files.py)
+set_tests_properties(interop_skeleton_files PROPERTIES LABELS interop SKIP_RETURN_CODE 77
+  TIMEOUT 120)
+
+# --- the PCL pipeline sample, run on a synthetic Y ---------------------------------------------
+if(TARGET pcl_pipeline_example AND TARGET pcl_l1_skeleton_synth)
+  add_test(NAME sample_pcl_pipeline
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/samples/run_pcl_pipeline_example.sh
+      $<TARGET_FILE:pcl_l1_skeleton_synth> $<TARGET_FILE:pcl_pipeline_example>)
+  set_tests_properties(sample_pcl_pipeline PROPERTIES LABELS samples TIMEOUT 120)
+endif()
