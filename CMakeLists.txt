@@ -117,6 +117,33 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_metric
   target_compile_options(pcl_l1_skeleton_metrics PRIVATE ${PCL_L1SKELETON_WARNINGS})
 endif()
 
+# The viewer alone needs PCL visualization (VTK rendering), looked for on its own so that a
+# PCL without it still builds everything else.
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_view.cpp)
+  find_package(PCL 1.10 QUIET COMPONENTS visualization)
+  if(PCL_VISUALIZATION_FOUND)
+    file(GLOB PCL_L1SKELETON_VIEW_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/tools/view_*.cpp)
+    add_executable(pcl_l1_skeleton_view ${LIB_DIR}/tools/pcl_l1_skeleton_view.cpp
+      ${PCL_L1SKELETON_VIEW_SOURCES})
+    target_include_directories(pcl_l1_skeleton_view SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(pcl_l1_skeleton_view PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+      ${PCL_VISUALIZATION_LIBRARIES} ${VTK_LIBRARIES})
+    target_compile_options(pcl_l1_skeleton_view PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  else()
+    message(STATUS "PCL visualization not found: pcl_l1_skeleton_view is not built")
+  endif()
+endif()
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_report.cpp)
+  add_executable(pcl_l1_skeleton_report ${LIB_DIR}/tools/pcl_l1_skeleton_report.cpp)
+  target_link_libraries(pcl_l1_skeleton_report PRIVATE pcl_l1skeleton pcl_l1skeleton_evaluation
+    pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+  target_compile_options(pcl_l1_skeleton_report PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  # The pictures come from the viewer, so building the report builds the viewer when it can.
+  if(TARGET pcl_l1_skeleton_view)
+    add_dependencies(pcl_l1_skeleton_report pcl_l1_skeleton_view)
+  endif()
+endif()
+
 # --- tests ----------------------------------------------------------------------------------
 if(PCL_L1SKELETON_BUILD_TESTS)
   enable_testing()
@@ -134,7 +161,7 @@ install(DIRECTORY ${LIB_DIR}/include/pcl_l1skeleton DESTINATION ${CMAKE_INSTALL_
 # Destinations are GNUInstallDirs' (lib, bin), the defaults of install(TARGETS).
 install(TARGETS pcl_l1skeleton_headers pcl_l1skeleton pcl_l1skeleton_io pcl_l1skeleton_synthetic
   pcl_l1skeleton_evaluation EXPORT pcl_l1skeletonTargets)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics pcl_l1_skeleton_view)
   if(TARGET ${tool})
     # Finds our shared libraries in the prefix when built with BUILD_SHARED_LIBS.
     set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
