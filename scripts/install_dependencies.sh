@@ -8,6 +8,9 @@ packages=(
   libpcl-dev libeigen3-dev libboost-dev libboost-graph-dev libflann-dev
   libgtest-dev googletest
   python3-catkin-pkg
+  # pcl_l1_skeleton_view's pictures: an X server without a screen and Mesa's software
+  # OpenGL to render in it, Pillow for the test that reads them back.
+  xvfb xauth libgl1-mesa-dri python3-pil
 )
 
 missing=()

@@ -57,3 +57,14 @@ add_test(NAME package_xml
   COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package_xml.py
     ${PROJECT_SOURCE_DIR}/package.xml ${PROJECT_NAME} ${PROJECT_VERSION})
 set_tests_properties(package_xml PROPERTIES LABELS package TIMEOUT 60)
+
+# --- viewer: pictures rendered off-screen under xvfb-run and read back with Pillow -----------
+# The script checks the exit statuses first, then exits 77 (skipped) when xvfb-run or Pillow
+# (python3-pil, found by the system interpreter) is missing.
+if(TARGET pcl_l1_skeleton_view AND TARGET pcl_l1_skeleton_synth)
+  add_test(NAME view_screenshot
+    COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/check_viewer.py
+      $<TARGET_FILE:pcl_l1_skeleton_view> $<TARGET_FILE:pcl_l1_skeleton_synth>
+      ${CMAKE_CURRENT_BINARY_DIR}/tmp/view_screenshot)
+  set_tests_properties(view_screenshot PROPERTIES LABELS view TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
