@@ -68,3 +68,10 @@ if(TARGET pcl_l1_skeleton_view AND TARGET pcl_l1_skeleton_synth)
       ${CMAKE_CURRENT_BINARY_DIR}/tmp/view_screenshot)
   set_tests_properties(view_screenshot PROPERTIES LABELS view TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
+
+# --- quality report: the table, the child-process measurements, the tool on one case --------
+pcl_l1skeleton_add_tests(view pcl_l1skeleton pcl_l1skeleton_evaluation pcl_l1skeleton_synthetic
+  pcl_l1skeleton_io)
+if(TARGET pcl_l1_skeleton_report AND TARGET test_view_test_report_tool)
+  add_dependencies(test_view_test_report_tool pcl_l1_skeleton_report)
+endif()
