@@ -559,6 +559,9 @@ main(int argc, char** argv)
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir))
     return fail(kExitBadFile, "cannot create the output folder " + options.out);
+  // Read before the cases run, which takes minutes: the commit and date of the code that ran.
+  const std::string commit = options.commit.empty() ? gitCommit(out_dir) : options.commit;
+  const std::string date = utcNow();
   Pictures pictures = setUpPictures(options);
   if (pictures.enabled) {
     // Pictures of cases no longer in the report would be left behind otherwise.
@@ -691,8 +694,8 @@ main(int argc, char** argv)
 
   md << "\n## How this report was made\n\n"
      << "- Command: `" << commandLine(argc, argv) << "`\n"
-     << "- Date: " << utcNow() << "\n"
-     << "- Commit: " << (options.commit.empty() ? gitCommit(out_dir) : options.commit) << "\n"
+     << "- Date: " << date << "\n"
+     << "- Commit: " << commit << "\n"
      << "- Machine: " << std::thread::hardware_concurrency()
      << " hardware threads; the library uses them all (its default).\n"
      << "- Time: wall time of `compute()` alone (not the scan, the scoring or the picture).\n"
