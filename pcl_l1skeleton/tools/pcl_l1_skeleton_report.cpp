@@ -240,6 +240,14 @@ field(const std::map<std::string, std::string>& fields, const std::string& key)
   return it == fields.end() ? std::nan("") : std::strtod(it->second.c_str(), nullptr);
 }
 
+/** \brief A count sent by the child; -1 when it is missing (never cast a NaN to an int). */
+long long
+countField(const std::map<std::string, std::string>& fields, const std::string& key)
+{
+  const double value = field(fields, key);
+  return std::isfinite(value) && std::abs(value) < 1e15 ? static_cast<long long>(value) : -1;
+}
+
 pcl::PointCloud<pcl::PointXYZ>::Ptr
 toCloud(const pcl::l1skeleton::Points& points)
 {
@@ -333,7 +341,7 @@ evaluation::SkeletonMetrics
 metricsFrom(const std::map<std::string, std::string>& f)
 {
   evaluation::SkeletonMetrics m;
-  const auto count = [&f](const char* key) { return static_cast<int>(field(f, key)); };
+  const auto count = [&f](const char* key) { return static_cast<int>(countField(f, key)); };
   m.coverage = field(f, "coverage");
   m.precision = field(f, "precision");
   m.centring_median = field(f, "centring_median");
@@ -589,9 +597,11 @@ main(int argc, char** argv)
       c.shape = shape;
       c.degradation = degradation;
       CaseFiles files;
-      if (pictures.enabled)
+      if (pictures.enabled) {
         files = {(work / "cloud.ply").string(), (work / "skeleton.ply").string()};
-      fs::remove(files.skeleton, ec);
+        // A failed case must not be pictured with the skeleton of the case before it.
+        fs::remove(files.skeleton, ec);
+      }
       evaluation::ChildRun run;
       c.ran = evaluation::runInChild(
           [&](std::string& out) { return syntheticWork(options, shape, degradation, files, out); },
@@ -620,18 +630,19 @@ main(int argc, char** argv)
       evaluation::ScanCase s;
       s.name = path.filename().string();
       CaseFiles files;
-      if (pictures.enabled)
+      if (pictures.enabled) {
         files.skeleton = (work / "skeleton.ply").string();
-      fs::remove(files.skeleton, ec);
+        fs::remove(files.skeleton, ec);
+      }
       evaluation::ChildRun run;
       s.ran = evaluation::runInChild(
           [&](std::string& out) { return scanWork(path.string(), files, out); }, run, s.error);
       s.peak_mib = run.peak_rss_mib;
       const auto f = parseFields(run.output);
       if (s.ran) {
-        const auto count = [&f](const char* key) { return static_cast<int>(field(f, key)); };
+        const auto count = [&f](const char* key) { return static_cast<int>(countField(f, key)); };
         s.seconds = field(f, "seconds");
-        s.points = static_cast<long long>(field(f, "points"));
+        s.points = countField(f, "points");
         s.nodes = count("nodes");
         s.edges = count("edges");
         s.branches = count("branches");

@@ -174,6 +174,7 @@ public:
     auto window = vtkSmartPointer<vtkRenderWindow>::New();
     window->SetOffScreenRendering(offscreen_ ? 1 : 0);
     window->SetNumberOfLayers(2);
+    // No multisampling: blended edge pixels would take colours that are no branch's.
     window->SetMultiSamples(0);
     // Off-screen there is nobody to interact with, so no interactor is made.
     viewer_ = std::make_unique<pcl::visualization::PCLVisualizer>(
