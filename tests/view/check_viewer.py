@@ -6,7 +6,8 @@ usage: check_viewer.py VIEWER SYNTH WORK_DIR
 
 The pictures are of a synthetic Y (pcl_l1_skeleton_synth) with its true centerline as the
 skeleton: one junction, three ends, three branches. Exits 77 (ctest's SKIP_RETURN_CODE) after
-the exit-status checks when xvfb-run or Pillow is missing.
+the exit-status checks when xvfb-run or Pillow is missing. The picture checks run as
+`xvfb-run -a check_viewer.py --pictures VIEWER WORK_DIR`, so that all the pictures share one X server.
 """
 import os
 import shutil
@@ -73,6 +74,8 @@ def histogram(path):
 
 
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--pictures":
+        return pictures(*sys.argv[2:])
     if len(sys.argv) != 4:
         print(__doc__)
         return 2
@@ -110,10 +113,21 @@ def main():
     except ImportError:
         print("SKIP: Pillow not found (python3-pil)")
         return 1 if failures else SKIP
+    if failures:
+        return 1
+    done = subprocess.run(["xvfb-run", "-a", sys.executable, os.path.abspath(__file__),
+                           "--pictures", viewer, work], timeout=600)
+    return done.returncode
+
+
+def pictures(viewer, work):
+    """The picture checks, on the X display of the environment."""
+    cloud = os.path.join(work, "y.ply")
+    skeleton = os.path.join(work, "y_truth.ply")
 
     def render(name, *options, size="400x300"):
         path = os.path.join(work, name)
-        status, err = run(["xvfb-run", "-a", viewer, cloud] + list(options) +
+        status, err = run([viewer, cloud] + list(options) +
                           ["--size", size, "--screenshot", path])
         check(status == 0, "%s: status %d, %r" % (name, status, err))
         return path
