@@ -39,7 +39,7 @@ endif()
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
 # it. Needs the whole build (cmake --build) done first, as any install does.
 set(PCL_L1SKELETON_BUILT_TOOLS)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics pcl_l1_skeleton_view)
   if(TARGET ${tool})
     list(APPEND PCL_L1SKELETON_BUILT_TOOLS ${tool})
   endif()
