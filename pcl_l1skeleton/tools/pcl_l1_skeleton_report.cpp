@@ -273,33 +273,26 @@ skeletonize(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
   return ok;
 }
 
-/** \brief Files of the picture; written only when the picture will be made. */
-struct CaseFiles
-{
-  std::string cloud, skeleton; // empty: none
-};
-
-/** \brief Writes the skeleton (and the cloud when asked) for the viewer; a failure costs
- *  the picture only, so it is reported in the text instead of failing the case. */
+/** \brief Writes the skeleton for the viewer when path is not empty; a failure costs the
+ *  picture only, so it is noted in the text instead of failing the case. */
 void
-writePictureInputs(const CaseFiles& files,
-                   const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                   const pcl::CurveSkeleton& skeleton,
-                   std::string& out)
+writeSkeletonForPicture(const std::string& path, const pcl::CurveSkeleton& skeleton, std::string& out)
 {
   std::string error;
-  if (!files.cloud.empty() && !l1io::writePointCloud(files.cloud, cloud, error))
-    out += "picture_error " + error + "\n";
-  else if (!files.skeleton.empty() && !l1io::writeSkeleton(files.skeleton, skeleton, error))
+  if (!path.empty() && !l1io::writeSkeleton(path, skeleton, error))
     out += "picture_error " + error + "\n";
 }
 
+/** \brief First step of a synthetic case, in a child of its own: the scan, written as a
+ *  binary PLY of floats (which reads back bit for bit). Making a scan with missing views
+ *  draws many more candidate points than it keeps; done apart, that memory counts in neither
+ *  the tool nor the measured step. */
 bool
-syntheticWork(const Options& options,
-              const std::string& shape_name,
-              const std::string& degradation_name,
-              const CaseFiles& files,
-              std::string& out)
+makeScanWork(const Options& options,
+             const std::string& shape_name,
+             const std::string& degradation_name,
+             const std::string& cloud_path,
+             std::string& out)
 {
   synthetic::Shape shape;
   synthetic::Degradation degradation;
@@ -308,22 +301,38 @@ syntheticWork(const Options& options,
     out = "unknown shape or degradation";
     return false;
   }
-  const synthetic::Centerline centerline = synthetic::makeShape(shape, options.seed);
-  const pcl::l1skeleton::Points points =
-      synthetic::makeScan(centerline, static_cast<std::size_t>(options.points), degradation, options.seed);
+  const pcl::l1skeleton::Points points = synthetic::makeScan(
+      synthetic::makeShape(shape, options.seed), static_cast<std::size_t>(options.points),
+      degradation, options.seed);
   if (points.size() != options.points) {
     out = "could not make the scan";
     return false;
   }
-  const auto cloud = toCloud(points);
+  return l1io::writePointCloud(cloud_path, *toCloud(points), out);
+}
+
+/** \brief The measured step of a synthetic case: read the scan, skeletonize, score against
+ *  the true centerline. */
+bool
+syntheticWork(const Options& options,
+              const std::string& shape_name,
+              const std::string& cloud_path,
+              const std::string& skeleton_path,
+              std::string& out)
+{
+  synthetic::Shape shape;
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  if (!synthetic::shapeFromName(shape_name, shape) || !l1io::readPointCloud(cloud_path, *cloud, out))
+    return false;
   pcl::CurveSkeleton skeleton;
   double seconds = 0.0;
   if (!skeletonize(cloud, skeleton, seconds)) {
     out = "compute() failed";
     return false;
   }
-  const evaluation::SkeletonMetrics m =
-      evaluation::evaluate(skeleton, synthetic::toCurveSkeleton(centerline), evaluation::MetricsOptions());
+  const evaluation::SkeletonMetrics m = evaluation::evaluate(
+      skeleton, synthetic::toCurveSkeleton(synthetic::makeShape(shape, options.seed)),
+      evaluation::MetricsOptions());
   out = "seconds " + number(seconds) + "\ncoverage " + number(m.coverage) + "\nprecision " +
         number(m.precision) + "\ncentring_median " + number(m.centring_median) +
         "\ncentring_p95 " + number(m.centring_p95) + "\ncomponents " + number(m.components) +
@@ -333,7 +342,7 @@ syntheticWork(const Options& options,
         number(m.truth_junctions) + "\ntruth_ends " + number(m.truth_ends) +
         "\nskeleton_length " + number(m.skeleton_length) + "\ntruth_length " +
         number(m.truth_length) + "\n";
-  writePictureInputs(files, *cloud, skeleton, out);
+  writeSkeletonForPicture(skeleton_path, skeleton, out);
   return true;
 }
 
@@ -360,7 +369,7 @@ metricsFrom(const std::map<std::string, std::string>& f)
 }
 
 bool
-scanWork(const std::string& path, const CaseFiles& files, std::string& out)
+scanWork(const std::string& path, const std::string& skeleton_path, std::string& out)
 {
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
@@ -388,7 +397,7 @@ scanWork(const std::string& path, const CaseFiles& files, std::string& out)
         "\nends " + std::to_string(std::count(degree.begin(), degree.end(), 1)) + "\nloops " +
         std::to_string(pcl::l1skeleton::independentLoops(graph)) + "\ncomponents " +
         std::to_string(pcl::l1skeleton::connectedComponents(graph, component)) + "\n";
-  writePictureInputs(files, *cloud, skeleton, out);
+  writeSkeletonForPicture(skeleton_path, skeleton, out);
   return true;
 }
 
@@ -578,7 +587,7 @@ main(int argc, char** argv)
       if (entry.path().extension() == ".png")
         fs::remove(entry.path(), ec);
   }
-  // The scans and skeletons handed to the viewer; only the pictures are kept.
+  // The scans and the skeletons, passed from child to child and to the viewer.
   std::string pattern = (fs::temp_directory_path(ec) / "pcl_l1_skeleton_report.XXXXXX").string();
   if (!::mkdtemp(&pattern[0]))
     return fail(kExitBadFile, "cannot create a temporary folder " + pattern);
@@ -596,24 +605,26 @@ main(int argc, char** argv)
       evaluation::SyntheticCase c;
       c.shape = shape;
       c.degradation = degradation;
-      CaseFiles files;
-      if (pictures.enabled) {
-        files = {(work / "cloud.ply").string(), (work / "skeleton.ply").string()};
-        // A failed case must not be pictured with the skeleton of the case before it.
-        fs::remove(files.skeleton, ec);
-      }
+      const std::string cloud = (work / "cloud.ply").string();
+      const std::string skeleton = pictures.enabled ? (work / "skeleton.ply").string() : "";
+      // A failed case must not be pictured with the files of the case before it.
+      fs::remove(cloud, ec);
+      fs::remove(skeleton, ec);
       evaluation::ChildRun run;
       c.ran = evaluation::runInChild(
-          [&](std::string& out) { return syntheticWork(options, shape, degradation, files, out); },
-          run, c.error);
-      c.peak_mib = run.peak_rss_mib;
-      const auto fields = parseFields(run.output);
+                  [&](std::string& out) { return makeScanWork(options, shape, degradation, cloud, out); },
+                  run, c.error) &&
+              evaluation::runInChild(
+                  [&](std::string& out) { return syntheticWork(options, shape, cloud, skeleton, out); },
+                  run, c.error);
+      c.peak_mib = run.peak_rss_mib; // of the step that failed, when one did
       if (c.ran) {
+        const auto fields = parseFields(run.output);
         c.metrics = metricsFrom(fields);
         c.seconds = field(fields, "seconds");
-        if (pictures.enabled && fs::exists(files.skeleton))
-          c.picture = renderPicture(pictures, out_dir, shape + "_" + degradation, files.cloud,
-                                    files.skeleton, work / "viewer.log");
+        if (pictures.enabled && fs::exists(skeleton))
+          c.picture = renderPicture(pictures, out_dir, shape + "_" + degradation, cloud, skeleton,
+                                    work / "viewer.log");
       }
       std::string why;
       const bool pass = evaluation::casePasses(c, &why);
@@ -629,14 +640,11 @@ main(int argc, char** argv)
     for (const fs::path& path : scanFiles(options.data)) {
       evaluation::ScanCase s;
       s.name = path.filename().string();
-      CaseFiles files;
-      if (pictures.enabled) {
-        files.skeleton = (work / "skeleton.ply").string();
-        fs::remove(files.skeleton, ec);
-      }
+      const std::string skeleton = pictures.enabled ? (work / "skeleton.ply").string() : "";
+      fs::remove(skeleton, ec);
       evaluation::ChildRun run;
       s.ran = evaluation::runInChild(
-          [&](std::string& out) { return scanWork(path.string(), files, out); }, run, s.error);
+          [&](std::string& out) { return scanWork(path.string(), skeleton, out); }, run, s.error);
       s.peak_mib = run.peak_rss_mib;
       const auto f = parseFields(run.output);
       if (s.ran) {
@@ -650,9 +658,9 @@ main(int argc, char** argv)
         s.ends = count("ends");
         s.loops = count("loops");
         s.components = count("components");
-        if (pictures.enabled && fs::exists(files.skeleton))
+        if (pictures.enabled && fs::exists(skeleton))
           s.picture = renderPicture(pictures, out_dir, "scan_" + path.stem().string(),
-                                    path.string(), files.skeleton, work / "viewer.log");
+                                    path.string(), skeleton, work / "viewer.log");
       }
       std::cout << "[scan] " << s.name << ": "
                 << (s.ran ? std::to_string(s.nodes) + " nodes" : "FAIL: " + s.error) << " ("
@@ -711,8 +719,9 @@ main(int argc, char** argv)
      << " hardware threads; the library uses them all (its default).\n"
      << "- Time: wall time of `compute()` alone (not the scan, the scoring or the picture).\n"
      << "- Memory: peak resident set size (ru_maxrss from wait4) of a child process forked "
-        "for the case, which made the scan, skeletonized and scored it. It includes what "
-        "the child shares with the tool at the fork: a child that does nothing peaks at "
+        "for the case, which read the scan (made before by another child), skeletonized and "
+        "scored it. It includes what the child shares with the tool at the fork: a child "
+        "that does nothing peaks at "
      << oneDecimal(baseline.peak_rss_mib) << " MiB.\n"
      << "- " << pictures.note
      << (pictures.failures > 0 ? " " + std::to_string(pictures.failures) + " of them failed." : "")
