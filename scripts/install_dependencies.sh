@@ -13,6 +13,9 @@ packages=(
   python3-rosmaster python3-roslaunch
   # Other tools read our skeleton files (tests/interop): Open3D the .ply, VTK the .obj
   python3-open3d python3-vtk9 python3-numpy
+  # pcl_l1_skeleton_view's pictures: an X server without a screen and Mesa's software
+  # OpenGL to render in it, Pillow for the test that reads them back.
+  xvfb xauth libgl1-mesa-dri python3-pil
 )
 
 missing=()

@@ -47,7 +47,7 @@ endif()
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
 # it. Needs the whole build (cmake --build) done first, as any install does.
 set(PCL_L1SKELETON_BUILT_TOOLS)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics pcl_l1_skeleton_view)
   if(TARGET ${tool})
     list(APPEND PCL_L1SKELETON_BUILT_TOOLS ${tool})
   endif()
@@ -102,4 +102,22 @@ if(TARGET pcl_pipeline_example AND TARGET pcl_l1_skeleton_synth)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/samples/run_pcl_pipeline_example.sh
       $<TARGET_FILE:pcl_l1_skeleton_synth> $<TARGET_FILE:pcl_pipeline_example>)
   set_tests_properties(sample_pcl_pipeline PROPERTIES LABELS samples TIMEOUT 120)
+endif()
+
+# --- viewer: pictures rendered off-screen under xvfb-run and read back with Pillow -----------
+# The script checks the exit statuses first, then exits 77 (skipped) when xvfb-run or Pillow
+# (python3-pil, found by the system interpreter) is missing.
+if(TARGET pcl_l1_skeleton_view AND TARGET pcl_l1_skeleton_synth)
+  add_test(NAME view_screenshot
+    COMMAND ${PCL_L1SKELETON_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/view/check_viewer.py
+      $<TARGET_FILE:pcl_l1_skeleton_view> $<TARGET_FILE:pcl_l1_skeleton_synth>
+      ${CMAKE_CURRENT_BINARY_DIR}/tmp/view_screenshot)
+  set_tests_properties(view_screenshot PROPERTIES LABELS view TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
+
+# --- quality report: the table, the child-process measurements, the tool on one case --------
+pcl_l1skeleton_add_tests(view pcl_l1skeleton pcl_l1skeleton_evaluation pcl_l1skeleton_synthetic
+  pcl_l1skeleton_io)
+if(TARGET pcl_l1_skeleton_report AND TARGET test_view_test_report_tool)
+  add_dependencies(test_view_test_report_tool pcl_l1_skeleton_report)
 endif()
