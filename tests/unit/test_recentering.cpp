@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace
@@ -75,6 +76,26 @@ public:
     if (reversed_) {
       std::reverse(indices.begin(), indices.end());
       std::reverse(sqr_distances.begin(), sqr_distances.end());
+    }
+  }
+
+  /** Sort all points by distance (ties by index) and keep the first k. */
+  void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const override
+  {
+    std::vector<std::pair<double, int>> all;
+    for (std::size_t i = 0; i < points_.size(); ++i)
+      all.emplace_back((points_[i] - query).squaredNorm(), static_cast<int>(i));
+    std::sort(all.begin(), all.end());
+    all.resize(std::min(all.size(), static_cast<std::size_t>(std::max(k, 0))));
+    indices.clear();
+    sqr_distances.clear();
+    for (const auto& [d2, i] : all) {
+      indices.push_back(i);
+      sqr_distances.push_back(d2);
     }
   }
 
