@@ -46,6 +46,11 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
     deinitCompute();
     return false;
   }
+  if (input_->empty()) {
+    PCL_ERROR("[pcl::%s::compute] The input cloud is empty.\n", getClassName().c_str());
+    deinitCompute();
+    return false;
+  }
   if (indices_->empty()) {
     PCL_ERROR("[pcl::%s::compute] The indices are empty: there is no point to skeletonize.\n",
               getClassName().c_str());
