@@ -30,6 +30,7 @@ pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
+pcl_l1skeleton_add_tests(robustness pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 # The end-to-end test runs the tool, so building it builds the tool too.
 if(TARGET pcl_l1_skeleton_metrics AND TARGET test_evaluation_test_metrics_tool)
   add_dependencies(test_evaluation_test_metrics_tool pcl_l1_skeleton_metrics)
