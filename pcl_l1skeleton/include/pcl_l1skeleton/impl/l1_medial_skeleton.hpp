@@ -164,8 +164,9 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
     skeleton.nodes[v].y = static_cast<float>(u.y());
     skeleton.nodes[v].z = static_cast<float>(u.z());
   }
-  // pcl::Vertices holds uint32_t before PCL 1.11 and pcl::index_t after.
-  using VertexIndex = typename decltype(pcl::Vertices::vertices)::value_type;
+  // pcl::Vertices holds uint32_t before PCL 1.11 and pcl::index_t after. Named through an
+  // object: clang rejects decltype(pcl::Vertices::vertices) inside a member of a template.
+  using VertexIndex = typename decltype(pcl::Vertices{}.vertices)::value_type;
   skeleton.edges.resize(g.edges.size());
   for (std::size_t e = 0; e < g.edges.size(); ++e)
     skeleton.edges[e].vertices = {static_cast<VertexIndex>(g.edges[e][0]),
