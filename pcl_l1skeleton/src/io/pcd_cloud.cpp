@@ -8,6 +8,7 @@
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -58,6 +59,44 @@ parseCounts(const std::vector<std::string_view>& words,
   return true;
 }
 
+/** PCL's header parser does not stop at the DATA line: it goes on reading lines as header
+ *  while they are empty, comments or start with one of its keywords (it compares prefixes:
+ *  "FIELDSx" is FIELDS). A keyword there, in ASCII data or in the first bytes of binary
+ *  data, would give PCL another layout than the one checked here; a FIELDS or COLUMNS line
+ *  without names even makes PCL 1.13 read past its (empty) field list
+ *  (pcl::getFieldsList). Such files are refused. */
+bool
+checkNoHeaderAfterData(std::string_view bytes, std::size_t pos, std::string& error)
+{
+  static const char* const keywords[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",
+                                         "TYPE",    "COUNT",  "WIDTH",     "HEIGHT",
+                                         "POINTS",  "DATA",   "VIEWPOINT"};
+  // PCL trims with the C locale's isspace and reads the first word with operator>>.
+  constexpr std::string_view blanks = " \t\r\n\v\f";
+  while (pos < bytes.size()) {
+    const std::size_t newline = bytes.find('\n', pos);
+    const std::string_view line =
+        bytes.substr(pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
+    pos = newline == std::string_view::npos ? bytes.size() : newline + 1;
+    if (line.empty())
+      continue; // PCL skips it and reads on
+    const std::size_t begin = line.find_first_not_of(blanks);
+    if (begin == std::string_view::npos)
+      return true; // a blank line: PCL stops here
+    const std::string_view rest = line.substr(begin);
+    if (rest.front() == '#')
+      continue; // a comment: PCL skips it and reads on
+    for (const char* keyword : keywords)
+      if (rest.substr(0, std::strlen(keyword)) == keyword) {
+        error = "PCD: a '" + std::string(keyword) + "' line follows the DATA line, which PCL would "
+                "read as header";
+        return false;
+      }
+    return true; // data: PCL stops here
+  }
+  return true;
+}
+
 /** Parses the header the way PCL does, but checks every count: PCL sizes its buffers from
  *  the header alone and maps the file, so a corrupt header could make it allocate without
  *  bound or read past the end of the file. */
@@ -69,6 +108,7 @@ parsePcdHeader(std::string_view bytes, PcdLayout& layout, std::string& error)
   std::vector<char> types;
   std::uint64_t width = 0, height = 1, points = 0;
   bool has_width = false, has_points = false;
+  std::vector<std::string> seen;
   std::size_t pos = 0;
   for (std::size_t line_number = 1;; ++line_number) {
     const std::size_t newline = bytes.find('\n', pos);
@@ -76,14 +116,31 @@ parsePcdHeader(std::string_view bytes, PcdLayout& layout, std::string& error)
       error = "PCD header: no DATA line";
       return false;
     }
-    const std::vector<std::string_view> words = splitWords(bytes.substr(pos, newline - pos));
+    const std::string_view line = bytes.substr(pos, newline - pos);
+    const std::vector<std::string_view> words = splitWords(line);
     pos = newline + 1;
-    if (words.empty() || words.front().front() == '#')
+    const std::string where = "PCD header line " + std::to_string(line_number) + ": ";
+    if (line.empty())
+      continue;
+    // PCL skips empty lines but ends its header at a line of blanks ("\r" included), and
+    // would then read the file without fields.
+    if (words.empty()) {
+      error = where + "a line of blanks before the DATA line";
+      return false;
+    }
+    if (words.front().front() == '#')
       continue;
     const std::string keyword(words.front());
-    const std::string where = "PCD header line " + std::to_string(line_number) + ": ";
     if (keyword == "VERSION" || keyword == "VIEWPOINT")
       continue;
+    // PCL keeps the SIZE and TYPE of a first FIELDS line when a second one changes the
+    // number of fields, and then indexes them past their end: each keyword once.
+    const std::string once = keyword == "COLUMNS" ? "FIELDS" : keyword;
+    if (std::find(seen.begin(), seen.end(), once) != seen.end()) {
+      error = where + keyword + " appears twice";
+      return false;
+    }
+    seen.push_back(once);
     if (keyword == "FIELDS" || keyword == "COLUMNS") {
       fields = words.size() - 1;
       if (fields == 0) {
@@ -141,6 +198,8 @@ parsePcdHeader(std::string_view bytes, PcdLayout& layout, std::string& error)
       }
       layout.data = std::string(words[1]);
       layout.data_offset = pos;
+      if (!checkNoHeaderAfterData(bytes, pos, error))
+        return false;
       break;
     }
     else {
