@@ -15,6 +15,7 @@ option(PCL_L1SKELETON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_L1SKELETON_BUILD_TOOLS "Build the command-line tools" ON)
 option(PCL_L1SKELETON_WERROR "Treat compiler warnings as errors" OFF)
 option(PCL_L1SKELETON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PCL_L1SKELETON_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 include(GNUInstallDirs)
 
@@ -33,6 +34,19 @@ endif()
 
 if(PCL_L1SKELETON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Fuzzing instruments every library for coverage and the sanitizers; the fuzz targets add
+# libFuzzer's main (fuzz/CMakeLists.txt).
+if(PCL_L1SKELETON_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PCL_L1SKELETON_FUZZ needs clang's libFuzzer: configure with "
+                        "CC=clang CXX=clang++ (Debian: clang and libclang-rt-dev)")
+  endif()
+  # Edge coverage everywhere; fuzz/CMakeLists.txt adds comparison tracing where it pays.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined
+                      -fsanitize-coverage=inline-8bit-counters,pc-table)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -124,6 +138,8 @@ if(PCL_L1SKELETON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The libFuzzer targets, or (with the tests) the replay of their corpora.
+add_subdirectory(fuzz)
 
 # --- installation: headers, libraries, tools and a CMake package ---------------------------
 # find_package(pcl_l1skeleton) then gives the pcl_l1skeleton:: targets that the ALIASes above
