@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <string>
 
 namespace
@@ -71,6 +73,22 @@ TEST(PcdHeader, LineOfBlanksInTheHeaderIsRefused)
   EXPECT_TRUE(pcl::l1skeleton::io::readPointCloudFromBuffer(
       "# comment\n\n" + kHead + "DATA ascii\n1 2 3\n4 5 6\n", "pcd", cloud, error))
       << error;
+}
+
+TEST(PcdHeader, NoPointMeansNoDecoding)
+{
+  // No WIDTH and no POINTS: no point. The compressed block claims 471 MB uncompressed, which
+  // PCL would allocate (the fuzzer's third find, an out-of-memory).
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  const std::string block = std::string("\x4b\x00\x00\x00\x48\x1c\x1c\x1c", 8) + std::string(75, '\x1c');
+  const auto peakKilobytes = [] {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss;
+  };
+  const long before = peakKilobytes();
+  expectRefused("VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nDATA binary_compressed\n" + block, "no point");
+  EXPECT_LT(peakKilobytes() - before, 100L * 1024) << "the reader's peak memory grew by that many KiB";
 }
 
 TEST(PcdHeader, RepeatedKeywordIsRefused)

@@ -401,6 +401,11 @@ readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
   PcdLayout layout;
   if (!parsePcdHeader(head, layout, error) || !checkPcdDataSize(head, file_size, layout, error))
     return false;
+  // An empty cloud (the caller decides). PCL would still decode whatever follows DATA, and
+  // size its buffer from the compressed data's own header: a 200-byte file could make it
+  // allocate 4 GiB.
+  if (layout.points == 0)
+    return true;
 
   pcl::PCLPointCloud2 blob;
   try {
