@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace
@@ -78,6 +79,7 @@ public:
     }
   }
 
+  /** Sort all points by distance (ties by index) and keep the first k. */
   void
   nearestKSearch(const Eigen::Vector3d& query,
                  int k,
