@@ -117,6 +117,18 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_metric
   target_compile_options(pcl_l1_skeleton_metrics PRIVATE ${PCL_L1SKELETON_WARNINGS})
 endif()
 
+# The benchmark (docs/benchmark.md) is a development tool: built, never installed. Its default
+# real scans are the shared ones the tests use, skipped when absent.
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_bench.cpp)
+  add_executable(pcl_l1_skeleton_bench ${LIB_DIR}/tools/pcl_l1_skeleton_bench.cpp)
+  target_link_libraries(pcl_l1_skeleton_bench PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+    pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation)
+  target_compile_options(pcl_l1_skeleton_bench PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  get_filename_component(PCL_L1SKELETON_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+  target_compile_definitions(pcl_l1_skeleton_bench PRIVATE
+    PCL_L1SKELETON_BENCH_DATA_DIR="${PCL_L1SKELETON_BENCH_DATA_DIR}")
+endif()
+
 # --- tests ----------------------------------------------------------------------------------
 if(PCL_L1SKELETON_BUILD_TESTS)
   enable_testing()

@@ -35,6 +35,12 @@ if(TARGET pcl_l1_skeleton_metrics AND TARGET test_evaluation_test_metrics_tool)
   add_dependencies(test_evaluation_test_metrics_tool pcl_l1_skeleton_metrics)
 endif()
 
+# The benchmark's smoke test runs the tool, so it exists only when the tool does.
+if(TARGET pcl_l1_skeleton_bench)
+  pcl_l1skeleton_add_tests(bench)
+  add_dependencies(test_bench_test_bench_tool pcl_l1_skeleton_bench)
+endif()
+
 # --- packaging: the installed CMake package and the ROS package manifest ---------------------
 # Installs this build tree into a temporary prefix and builds tests/package/downstream against
 # it. Needs the whole build (cmake --build) done first, as any install does.
