@@ -74,6 +74,7 @@ struct Options
   std::vector<synthetic::Shape> shapes{synthetic::Shape::Torus, synthetic::Shape::Tree};
   std::string degradation = "noise";
   int repeat = 3;
+  double budget = 0.0; // seconds; 0 = no limit
   int threads = 0;
   std::uint64_t seed = 0;
   double timeout = 120.0;
@@ -102,6 +103,8 @@ printUsage(std::ostream& out)
       << presets
       << " (default noise)\n"
          "  --repeat R           runs of each path per case; times are medians (default 3)\n"
+         "  --budget SECONDS     start another repeat of a case only while its runs so far\n"
+         "                       took less than this in all; 0 for no limit (default 0)\n"
          "  --threads T          threads of the method, 0 for all cores (default 0)\n"
          "  --seed S             seed of the scans and of the method (default 0)\n"
          "  --timeout SECONDS    a run taking longer is killed, and the larger sizes of the\n"
@@ -170,7 +173,7 @@ parseOptions(int argc, char** argv, Options& o, bool& help)
       continue;
     }
     if (arg != "--sizes" && arg != "--shapes" && arg != "--degradation" && arg != "--repeat" &&
-        arg != "--threads" && arg != "--seed" && arg != "--timeout" && arg != "--data")
+        arg != "--budget" && arg != "--threads" && arg != "--seed" && arg != "--timeout" && arg != "--data")
       return "unknown option " + arg;
     if (i + 1 >= argc)
       return "option " + arg + " needs a value";
@@ -216,14 +219,16 @@ parseOptions(int argc, char** argv, Options& o, bool& help)
         return bad + " (expected a non-negative integer)";
       o.seed = u;
     }
-    else if (arg == "--timeout") {
+    else if (arg == "--timeout" || arg == "--budget") {
       char* end = nullptr;
       errno = 0;
       const double t = std::strtod(value.c_str(), &end);
+      const bool zero_allowed = arg == "--budget";
       if (value.empty() || errno != 0 || end != value.c_str() + value.size() ||
-          !std::isfinite(t) || !(t > 0.0))
-        return bad + " (expected a positive number of seconds)";
-      o.timeout = t;
+          !std::isfinite(t) || t < 0.0 || (t == 0.0 && !zero_allowed))
+        return bad + (zero_allowed ? " (expected a number of seconds, >= 0)"
+                                   : " (expected a positive number of seconds)");
+      (arg == "--timeout" ? o.timeout : o.budget) = t;
     }
     else {
       if (value.empty())
@@ -306,7 +311,7 @@ struct RunResult
   RunHeader header;
   std::vector<double> nodes; //!< 3 per node, in the frame of the input cloud
   std::vector<int> edges;    //!< 2 per edge
-  double max_rss_bytes = 0.0;
+  double max_rss_bytes = 0.0; //!< peak RSS of the child; runCase subtracts the idle child's
   double cpu_seconds = 0.0;
 };
 
@@ -495,6 +500,7 @@ struct CaseResult
   std::string failure; //!< why the case has no figures (timeout, error); empty when done
   bool timed_out = false;
   std::size_t points = 0;
+  int runs = 0; //!< runs of each path
   double compute_wall = 0.0, core_wall = 0.0, compute_cpu = 0.0;
   l1::PhaseTimes phases; //!< medians, core path
   int stages = 0, iterations = 0, samples = 0;
@@ -539,8 +545,11 @@ describe(const RunResult& r, double timeout)
   switch (r.status) {
   case RunResult::Status::TimedOut: {
     char text[64];
+    char used[96];
     std::snprintf(text, sizeof(text), "timed out after %g s", timeout);
-    return text;
+    std::snprintf(used, sizeof(used), " (had used %.0f MiB above the input and %.0f s CPU)",
+                  r.max_rss_bytes / kMiB, r.cpu_seconds);
+    return text + std::string(used);
   }
   case RunResult::Status::Failed:
     return "failed: " + r.error;
@@ -568,13 +577,17 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params)
   std::vector<RunResult> core, compute;
   std::vector<double> core_wall, compute_wall, compute_cpu;
   std::map<std::string, std::vector<double>> phase;
+  const auto start = Clock::now();
   for (int k = 0; k < o.repeat; ++k) {
+    if (k > 0 && o.budget > 0.0 && secondsSince(start) >= o.budget)
+      break;
     // Alternate the paths so that a change of the machine's load hits both alike.
     for (const Path path : {Path::Core, Path::Compute}) {
       std::cerr << "  " << input.name << " " << c.points << " points: "
                 << (path == Path::Core ? "core" : "compute") << " run " << k + 1 << "/"
                 << o.repeat << std::flush;
       RunResult r = runForked(input, path, params, o.timeout);
+      r.max_rss_bytes -= idle.max_rss_bytes;
       std::cerr << " " << (r.status == RunResult::Status::Done ? "" : describe(r, o.timeout))
                 << (r.status == RunResult::Status::Done ? std::to_string(r.header.wall) + " s" : "")
                 << "\n";
@@ -598,11 +611,12 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params)
     phase["graph"].push_back(t.graph);
     phase["recentering"].push_back(t.recentering);
     phase["total"].push_back(t.total);
-    c.core_peak = std::max(c.core_peak, rc.max_rss_bytes - idle.max_rss_bytes);
-    c.compute_peak = std::max(c.compute_peak, rt.max_rss_bytes - idle.max_rss_bytes);
+    c.core_peak = std::max(c.core_peak, rc.max_rss_bytes);
+    c.compute_peak = std::max(c.compute_peak, rt.max_rss_bytes);
     c.same_skeleton = c.same_skeleton && sameGraph(rc, compute.front()) &&
                       sameGraph(rt, compute.front());
   }
+  c.runs = static_cast<int>(core_wall.size());
   c.core_wall = median(core_wall);
   c.compute_wall = median(compute_wall);
   c.compute_cpu = median(compute_cpu);
@@ -663,13 +677,13 @@ cpuModel()
 }
 
 const char* const kSyntheticHeader =
-    "| shape | points | compute s | core s | cpu s | µs/point | density s | contraction s | "
+    "| shape | points | runs | compute s | core s | cpu s | µs/point | density s | contraction s | "
     "branches s | graph s | recentering s | other s | stages | iterations | samples | "
     "peak MiB | bytes/point | core MiB | coverage | precision | components | loops | pass |";
 const char* const kSyntheticRule =
-    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     "---:|---:|---:|---:|---|";
-constexpr int kSyntheticColumns = 23;
+constexpr int kSyntheticColumns = 24;
 
 /** \brief The timing and memory cells shared by both tables (shape and points excluded). */
 std::vector<std::string>
@@ -679,7 +693,8 @@ timingCells(const CaseResult& c)
   const double other =
       t.total - (t.density + t.contraction + t.branches + t.graph + t.recentering);
   const double n = static_cast<double>(c.points);
-  return {seconds(c.compute_wall),
+  return {std::to_string(c.runs),
+          seconds(c.compute_wall),
           seconds(c.core_wall),
           seconds(c.compute_cpu),
           format("%.1f", 1e6 * c.compute_wall / n),
@@ -750,6 +765,7 @@ printLegend(std::ostream& out)
 {
   out << "## How to read the tables\n"
          "\n"
+         "- **runs**: runs of each path; the times are their medians.\n"
          "- **compute s**: wall time of `pcl::L1MedialSkeleton<pcl::PointXYZ>::compute`, the "
          "user's path: checks, copy to double, shift, grid search, the method, conversion of the "
          "output. Median of the runs. **µs/point** is it divided by the number of points; constant "
@@ -851,9 +867,11 @@ main(int argc, char** argv)
          "- synthetic scans: `synthetic::makeScan(makeShape(shape, "
       << o.seed << "), points, degradation \"" << o.degradation << "\", " << o.seed
       << ")`\n"
-         "- each figure is the median of "
-      << o.repeat << " run(s) per path, each run in its own process; timeout "
-      << format("%g", o.timeout) << " s per run\n\n";
+         "- up to "
+      << o.repeat << " run(s) of each path per case (column runs), each in its own process";
+  if (o.budget > 0.0)
+    out << "; no new repeat once a case has used " << format("%g", o.budget) << " s";
+  out << "; timeout " << format("%g", o.timeout) << " s per run\n\n";
 
   out << "## Synthetic scans\n\n" << kSyntheticHeader << "\n" << kSyntheticRule << "\n";
   std::vector<std::string> notes;
@@ -931,13 +949,13 @@ main(int argc, char** argv)
       out << "Skipped: no folder " << o.data << ".\n\n";
     }
     else {
-      out << "Files of " << fs::path(o.data).filename().string()
-          << "/ read with `pcl::l1skeleton::io::readPointCloud`; points are the finite ones.\n\n";
-      out << "| scan | points | compute s | core s | cpu s | µs/point | density s | contraction s "
+      out << "The files of `" << o.data
+          << "`, read with `pcl::l1skeleton::io::readPointCloud`; points are the finite ones.\n\n";
+      out << "| scan | points | runs | compute s | core s | cpu s | µs/point | density s | contraction s "
              "| branches s | graph s | recentering s | other s | stages | iterations | samples | "
              "peak MiB | bytes/point | core MiB |\n"
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
-             "|---:|\n";
+             "|---:|---:|\n";
       std::vector<std::string> real_notes;
       for (const fs::path& file : realScans(o.data)) {
         Input input;
@@ -950,7 +968,7 @@ main(int argc, char** argv)
         std::cerr << "pcl_l1_skeleton_bench: " << input.name << "\n";
         const CaseResult c = runCase(input, o, params);
         if (!c.failure.empty()) {
-          out << failureRow(input.name, c.points, c.failure, 18) << "\n" << std::flush;
+          out << failureRow(input.name, c.points, c.failure, 19) << "\n" << std::flush;
           continue;
         }
         std::vector<std::string> cells{input.name, std::to_string(c.points)};

@@ -23,10 +23,10 @@ namespace
 const std::string kTool = std::string(PCL_L1SKELETON_TOOL_DIR) + "pcl_l1_skeleton_bench";
 
 const std::vector<std::string> kColumns{
-    "shape",         "points",   "compute s",   "core s",     "cpu s",      "µs/point",
-    "density s",     "contraction s", "branches s", "graph s", "recentering s", "other s",
-    "stages",        "iterations", "samples",   "peak MiB",   "bytes/point", "core MiB",
-    "coverage",      "precision", "components", "loops",      "pass"};
+    "shape",       "points",        "runs",       "compute s", "core s",        "cpu s",
+    "µs/point",    "density s",     "contraction s", "branches s", "graph s",    "recentering s",
+    "other s",     "stages",        "iterations", "samples",   "peak MiB",      "bytes/point",
+    "core MiB",    "coverage",      "precision",  "components", "loops",        "pass"};
 
 struct ToolRun
 {
@@ -132,6 +132,7 @@ TEST(BenchTool, PrintsTheHeaderAndAConsistentRow)
   const std::vector<std::string>& r = rows[0];
   ASSERT_EQ(r.size(), kColumns.size()) << run.out;
   EXPECT_EQ(r[1], "2000");
+  EXPECT_EQ(r[2], "1");
   const auto cell = [&](const std::string& column) {
     for (std::size_t i = 0; i < kColumns.size(); ++i)
       if (kColumns[i] == column)
@@ -183,9 +184,21 @@ TEST(BenchTool, AKilledRunIsReportedAndLargerSizesSkipped)
   ASSERT_EQ(rows.size(), 2u) << run.out;
   EXPECT_EQ(rows[0][1], "2000");
   EXPECT_NE(rows[0][2].find("timed out after 0.01 s"), std::string::npos) << rows[0][2];
+  EXPECT_NE(rows[0][2].find("MiB above the input"), std::string::npos) << rows[0][2];
   EXPECT_EQ(rows[1][1], "3000");
   EXPECT_NE(rows[1][2].find("skipped"), std::string::npos) << rows[1][2];
   EXPECT_EQ(rows[0].size(), kColumns.size());
+}
+
+TEST(BenchTool, TheBudgetStopsTheRepeats)
+{
+  // The first repeat always runs; after it the case has used more than 1 ms.
+  const ToolRun run = runTool("--sizes 2000 --shapes torus --repeat 5 --budget 0.001 --no-data");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = rowsOf(run.out, "torus");
+  ASSERT_EQ(rows.size(), 1u) << run.out;
+  ASSERT_EQ(rows[0].size(), kColumns.size()) << run.out;
+  EXPECT_EQ(rows[0][2], "1");
 }
 
 TEST(BenchTool, AMissingDataFolderIsSkipped)
@@ -200,7 +213,7 @@ TEST(BenchTool, AMissingDataFolderIsSkipped)
 TEST(BenchTool, BadOptionsAreRefused)
 {
   for (const char* arguments : {"--sizes 50", "--sizes 1000,x", "--shapes cube,blob",
-                                "--repeat 0", "--timeout -1", "--degradation dusty",
+                                "--repeat 0", "--timeout -1", "--timeout 0", "--budget -2", "--degradation dusty",
                                 "--threads", "--frobnicate"}) {
     const ToolRun run = runTool(arguments);
     EXPECT_EQ(run.status, 2) << arguments;
