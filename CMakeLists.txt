@@ -86,6 +86,12 @@ if(OpenMP_CXX_FOUND)
 endif()
 set_target_properties(pcl_l1skeleton PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# The vector loops of the contraction (sqrt, division and selects on every lane) vectorize
+# only when the compiler need not keep errno or floating-point traps exact; neither is read.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${LIB_DIR}/src/contraction/packed_kernels.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+endif()
 
 # --- I/O library: point cloud readers and skeleton graph writers ---------------------------
 file(GLOB PCL_L1SKELETON_IO_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/io/*.cpp)

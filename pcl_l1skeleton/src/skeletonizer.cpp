@@ -209,7 +209,7 @@ skeletonize(const Points& q,
 
   // Section 4.2: contraction with growing neighbourhoods, each stage on the coarsest
   // nested subset of Q that still fills a neighbourhood.
-  const PointLevels levels(q, weights, search, 0.25 * h0, p.seed);
+  const PointLevels levels(q, weights, search, p.seed);
   double h = h0;
   for (int stage = 0; stage < p.max_stages; ++stage) {
     h = h0 + stage * dh;
@@ -225,8 +225,7 @@ skeletonize(const Points& q,
       if (s.isMoving(i))
         moving_positions.push_back(s.x[i]);
     const int level = levels.levelFor(moving_positions, h, kTargetNeighbors);
-    const int iterations = contractAtRadius(levels.points(level), levels.weights(level),
-                                            levels.search(level), s, h, p,
+    const int iterations = contractAtRadius(levels.points(level), levels.weights(level), s, h, p,
                                             [&](int it) { notify(it, false); });
     result.times.contraction += seconds(t_phase);
     result.iterations += iterations;

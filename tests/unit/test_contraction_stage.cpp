@@ -5,8 +5,9 @@
  * samples take no part, the result does not depend on the thread count, the iteration
  * count and callback agree, and samples on a noisy cylinder move towards its axis.
  */
-#include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
+#include <pcl_l1skeleton/contraction/contraction_step.h>
+#include <pcl_l1skeleton/contraction/directionality.h>
 
 #include "unit/unit_test_utils.h"
 
@@ -19,7 +20,6 @@ namespace
 {
 using pcl::SampleLabel;
 using pcl::l1skeleton::contractAtRadius;
-using pcl::l1skeleton::GridSearch;
 using pcl::l1skeleton::Parameters;
 using pcl::l1skeleton::Points;
 using pcl::l1skeleton::SampleState;
@@ -86,13 +86,12 @@ TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
   // samples inwards, the more so the larger it is.
   for (const std::uint64_t seed : {1u, 2u}) {
     const Fixture f = cylinderFixture(seed);
-    const GridSearch search(f.q, 0.1);
-    for (const double h : {1.5, 3.0}) {
+      for (const double h : {1.5, 3.0}) {
       SampleState s(everyKth(f.q, 20));
       const double before = meanAxisDistance(s, 1.0, 5.0);
       EXPECT_NEAR(before, 1.0, 0.05);
       int calls = 0, last = 0;
-      const int iterations = contractAtRadius(f.q, f.weights, search, s, h, f.params,
+      const int iterations = contractAtRadius(f.q, f.weights, s, h, f.params,
                                               [&](int it) {
                                                 ++calls;
                                                 EXPECT_EQ(it, last + 1);
@@ -112,10 +111,52 @@ TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
   }
 }
 
+TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
+{
+  // One Jacobi step from the same iterate, recomputed with the double-precision building
+  // blocks over brute-force neighbourhoods: x' = attraction + mu sigma repulsion (Eq. 4),
+  // sigma from Eq. (2), frozen and removed samples in the repulsion as the stage has them.
+  Fixture f = cylinderFixture(11);
+  f.params.max_iterations_per_stage = 1;
+  SampleState s(everyKth(f.q, 15));
+  for (std::size_t i = 0; i < s.size(); i += 9)
+    s.label[i] = SampleLabel::Branch;
+  for (std::size_t i = 4; i < s.size(); i += 13)
+    s.label[i] = SampleLabel::Removed;
+  const SampleState before = s;
+  const double h = 0.7;
+  for (const auto kind : {pcl::l1skeleton::AttractionWeight::L1Median,
+                          pcl::l1skeleton::AttractionWeight::GaussianMean}) {
+    f.params.attraction_weight = kind;
+    s = before;
+    contractAtRadius(f.q, f.weights, s, h, f.params, {});
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!before.isMoving(i)) {
+        EXPECT_EQ(s.x[i], before.x[i]);
+        continue;
+      }
+      const Eigen::Vector3d& x = before.x[i];
+      std::vector<int> qi, si;
+      std::vector<double> qd;
+      for (std::size_t j = 0; j < f.q.size(); ++j)
+        if ((f.q[j] - x).squaredNorm() <= h * h) {
+          qi.push_back(static_cast<int>(j));
+          qd.push_back((f.q[j] - x).squaredNorm());
+        }
+      for (std::size_t k = 0; k < before.size(); ++k)
+        if (k != i && !before.isRemoved(k) && (before.x[k] - x).squaredNorm() <= h * h)
+          si.push_back(static_cast<int>(k));
+      const double sigma = pcl::l1skeleton::computeDirectionality(x, before.x, si, h).sigma;
+      const Eigen::Vector3d want = pcl::l1skeleton::contractionStep(
+          x, f.q, f.weights, qi, qd, before.x, si, sigma, f.params.mu, h, kind);
+      EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i;
+    }
+  }
+}
+
 TEST(ContractionStage, FrozenAndRemovedSamplesStayPut)
 {
   const Fixture f = cylinderFixture(3);
-  const GridSearch search(f.q, 0.1);
   SampleState s(everyKth(f.q, 25));
   Random rng(4);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -128,7 +169,7 @@ TEST(ContractionStage, FrozenAndRemovedSamplesStayPut)
       s.label[i] = SampleLabel::Bridge;
   }
   const SampleState before = s;
-  contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, {});
+  contractAtRadius(f.q, f.weights, s, 0.8, f.params, {});
   int moved = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (!s.isMoving(i))
@@ -145,7 +186,6 @@ TEST(ContractionStage, RemovedSamplesAreIgnored)
   // The same moving samples with removed samples interleaved among them, or without them:
   // the moving samples end at the same places.
   const Fixture f = cylinderFixture(5);
-  const GridSearch search(f.q, 0.1);
   const Points base = everyKth(f.q, 30);
   Points with_removed;
   std::vector<int> slot; // where each base sample sits in the longer list
@@ -163,11 +203,12 @@ TEST(ContractionStage, RemovedSamplesAreIgnored)
   for (std::size_t i = 0; i < mixed.size(); ++i)
     if (!is_base[i])
       mixed.label[i] = SampleLabel::Removed;
-  const int n_plain = contractAtRadius(f.q, f.weights, search, plain, 0.8, f.params, {});
-  const int n_mixed = contractAtRadius(f.q, f.weights, search, mixed, 0.8, f.params, {});
+  const int n_plain = contractAtRadius(f.q, f.weights, plain, 0.8, f.params, {});
+  const int n_mixed = contractAtRadius(f.q, f.weights, mixed, 0.8, f.params, {});
   EXPECT_EQ(n_plain, n_mixed);
   for (std::size_t k = 0; k < base.size(); ++k)
-    EXPECT_LT((plain.x[k] - mixed.x[static_cast<std::size_t>(slot[k])]).norm(), 1e-12) << k;
+    // Single-precision sums: entries of one cell may be summed in another order.
+    EXPECT_LT((plain.x[k] - mixed.x[static_cast<std::size_t>(slot[k])]).norm(), 1e-5) << k;
   for (std::size_t i = 0; i < mixed.size(); ++i)
     if (!is_base[i]) {
       EXPECT_EQ(mixed.x[i], with_removed[i]);
@@ -178,57 +219,54 @@ TEST(ContractionStage, ResultDoesNotDependOnThreads)
 {
   // More moving samples than the size at which the loop runs in parallel.
   Fixture f = cylinderFixture(7);
-  const GridSearch search(f.q, 0.1);
   SampleState start(everyKth(f.q, 10));
   for (std::size_t i = 0; i < start.size(); i += 7)
     start.label[i] = SampleLabel::Branch;
   f.params.max_iterations_per_stage = 4;
   f.params.threads = 1;
   SampleState one = start;
-  const int n_one = contractAtRadius(f.q, f.weights, search, one, 0.6, f.params, {});
+  const int n_one = contractAtRadius(f.q, f.weights, one, 0.6, f.params, {});
   for (const int threads : {2, 4}) {
     f.params.threads = threads;
     SampleState many = start;
-    EXPECT_EQ(contractAtRadius(f.q, f.weights, search, many, 0.6, f.params, {}), n_one);
+    EXPECT_EQ(contractAtRadius(f.q, f.weights, many, 0.6, f.params, {}), n_one);
     EXPECT_EQ(many.x, one.x) << threads << " threads";
   }
   // Without density weights, and with the Gaussian attraction, too.
   f.params.attraction_weight = pcl::l1skeleton::AttractionWeight::GaussianMean;
   f.params.threads = 1;
   SampleState g1 = start;
-  contractAtRadius(f.q, {}, search, g1, 0.6, f.params, {});
+  contractAtRadius(f.q, {}, g1, 0.6, f.params, {});
   f.params.threads = 3;
   SampleState g3 = start;
-  contractAtRadius(f.q, {}, search, g3, 0.6, f.params, {});
+  contractAtRadius(f.q, {}, g3, 0.6, f.params, {});
   EXPECT_EQ(g1.x, g3.x);
 }
 
 TEST(ContractionStage, NothingToMoveRunsNoIteration)
 {
   const Fixture f = cylinderFixture(8);
-  const GridSearch search(f.q, 0.1);
   SampleState s(everyKth(f.q, 100));
   for (auto& l : s.label)
     l = SampleLabel::Branch;
   s.label[0] = SampleLabel::Removed;
   const Points before = s.x;
   bool called = false;
-  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, [&](int) { called = true; }), 0);
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, s, 0.8, f.params, [&](int) { called = true; }), 0);
   EXPECT_FALSE(called);
   EXPECT_EQ(s.x, before);
   SampleState empty;
-  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, empty, 0.8, f.params, {}), 0);
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, empty, 0.8, f.params, {}), 0);
 }
 
 TEST(ContractionStage, ConvergedSamplesStopEarly)
 {
   // A generous tolerance stops the stage after the first iteration.
   Fixture f = cylinderFixture(9);
-  const GridSearch search(f.q, 0.1);
   f.params.convergence_tolerance = 10.0;
   f.params.max_iterations_per_stage = 30;
   SampleState s(everyKth(f.q, 40));
-  EXPECT_EQ(contractAtRadius(f.q, f.weights, search, s, 0.8, f.params, {}), 1);
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, s, 0.8, f.params, {}), 1);
 }
 
 } // namespace

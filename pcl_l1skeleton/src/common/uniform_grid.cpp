@@ -52,6 +52,7 @@ UniformGrid::index(double cell_size)
   cell_ = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
   cell_start_.clear();
   sorted_.clear();
+  sorted_points_.clear();
   keys_.clear();
   key_start_.clear();
 
@@ -110,6 +111,7 @@ UniformGrid::index(double cell_size)
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (key_of[i] >= 0)
         sorted_[fill[static_cast<std::size_t>(key_of[i])]++] = static_cast<int>(i);
+    gatherSortedPoints();
     return;
   }
 
@@ -129,17 +131,25 @@ UniformGrid::index(double cell_size)
     }
   }
   key_start_.push_back(static_cast<std::uint32_t>(sorted_.size()));
+  gatherSortedPoints();
 }
 
 void
-UniformGrid::visitCells(const Eigen::Vector3d& query,
-                        double radius,
-                        std::vector<int>& indices,
-                        std::vector<double>& sqr_distances) const
+UniformGrid::gatherSortedPoints()
+{
+  // A query scans whole runs of cells: with the coordinates in cell order it streams
+  // through memory instead of jumping through the index to wherever each point lives.
+  sorted_points_.resize(sorted_.size());
+  for (std::size_t s = 0; s < sorted_.size(); ++s)
+    sorted_points_[s] = (*pts_)[static_cast<std::size_t>(sorted_[s])];
+}
+
+template <typename Visit>
+void
+UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& visitRange) const
 {
   if (dims_[0] == 0 || !query.allFinite() || !(radius >= 0.0))
     return;
-  const Points& pts = *pts_;
   const double r2 = radius * radius;
   std::int64_t lo[3], hi[3];
   for (int axis = 0; axis < 3; ++axis) {
@@ -150,16 +160,6 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
     lo[axis] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(a)));
     hi[axis] = std::min<std::int64_t>(dims_[axis] - 1, static_cast<std::int64_t>(std::floor(b)));
   }
-  const auto visitRange = [&](std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t s = begin; s < end; ++s) {
-      const int idx = sorted_[s];
-      const double d2 = (pts[static_cast<std::size_t>(idx)] - query).squaredNorm();
-      if (d2 <= r2) {
-        indices.push_back(idx);
-        sqr_distances.push_back(d2);
-      }
-    }
-  };
   const double rows = static_cast<double>(hi[1] - lo[1] + 1) * static_cast<double>(hi[2] - lo[2] + 1);
   if (hashed_ && rows > static_cast<double>(keys_.size())) {
     // A ball spanning more rows than there are occupied cells (a large radius over sparse
@@ -177,22 +177,79 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
     }
     return;
   }
-  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+  // Squared distance from the query to the slab of cells [c, c+1) along one axis.
+  const auto gap2 = [&](int axis, std::int64_t c) {
+    const double q = query[axis] - origin_[axis];
+    const double below = static_cast<double>(c) * cell_ - q;
+    const double above = q - static_cast<double>(c + 1) * cell_;
+    const double g = std::max({below, above, 0.0});
+    return g * g;
+  };
+  for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+    const double gz = gap2(2, z);
+    if (gz > r2)
+      continue;
     for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+      // Only the part of the row inside the ball: the cells a row of the cube around the
+      // ball adds beyond it hold no point within the radius, and skipping them keeps the
+      // results and their order while a query reads about half as many points.
+      const double gyz = gz + gap2(1, y);
+      if (gyz > r2)
+        continue;
+      const double half = std::sqrt(r2 - gyz);
+      const double qx = query[0] - origin_[0];
+      const std::int64_t x0 = std::max<std::int64_t>(
+          lo[0], static_cast<std::int64_t>(std::floor((qx - half) / cell_)));
+      const std::int64_t x1 = std::min<std::int64_t>(
+          hi[0], static_cast<std::int64_t>(std::floor((qx + half) / cell_)));
+      if (x0 > x1)
+        continue;
       std::uint32_t begin, end;
       if (!hashed_) {
-        begin = cell_start_[static_cast<std::size_t>(cellKey(lo[0], y, z))];
-        end = cell_start_[static_cast<std::size_t>(cellKey(hi[0], y, z)) + 1];
+        begin = cell_start_[static_cast<std::size_t>(cellKey(x0, y, z))];
+        end = cell_start_[static_cast<std::size_t>(cellKey(x1, y, z)) + 1];
       }
       else {
         // The cells of one x-row are consecutive keys: find the occupied ones by bisection.
-        const auto first = std::lower_bound(keys_.begin(), keys_.end(), cellKey(lo[0], y, z));
-        const auto last = std::upper_bound(first, keys_.end(), cellKey(hi[0], y, z));
+        const auto first = std::lower_bound(keys_.begin(), keys_.end(), cellKey(x0, y, z));
+        const auto last = std::upper_bound(first, keys_.end(), cellKey(x1, y, z));
         begin = key_start_[static_cast<std::size_t>(first - keys_.begin())];
         end = key_start_[static_cast<std::size_t>(last - keys_.begin())];
       }
-      visitRange(begin, end);
+      if (begin < end)
+        visitRange(begin, end);
     }
+  }
+}
+
+void
+UniformGrid::visitCells(const Eigen::Vector3d& query,
+                        double radius,
+                        std::vector<int>& indices,
+                        std::vector<double>& sqr_distances) const
+{
+  const double r2 = radius * radius;
+  forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t s = begin; s < end; ++s) {
+      const double d2 = (sorted_points_[s] - query).squaredNorm();
+      if (d2 <= r2) {
+        indices.push_back(sorted_[s]);
+        sqr_distances.push_back(d2);
+      }
+    }
+  });
+}
+
+void
+UniformGrid::radiusRuns(const Eigen::Vector3d& query, double radius, std::vector<Run>& runs) const
+{
+  runs.clear();
+  forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
+    if (!runs.empty() && runs.back()[1] == begin)
+      runs.back()[1] = end; // adjacent rows of a small grid: one longer run
+    else
+      runs.push_back({begin, end});
+  });
 }
 
 void

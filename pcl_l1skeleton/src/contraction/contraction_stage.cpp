@@ -2,21 +2,41 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/parallel.h>
-#include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
-#include <pcl_l1skeleton/contraction/contraction_step.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
+#include <pcl_l1skeleton/contraction/packed_cloud.h>
+#include <pcl_l1skeleton/contraction/packed_kernels.h>
 
-#include <algorithm>
+#include <limits>
 
 namespace pcl
 {
 namespace l1skeleton
 {
+namespace
+{
+// Each moving sample keeps the runs of input points within (1 + kNeighborMargin) h of where
+// they were looked up, and looks them up again only once it has moved more than
+// kNeighborMargin h from there: samples move a few thousandths of h per iteration, so one
+// query serves many iterations, and the points within h are still exactly those of a
+// fresh query (the kernels test every entry against h).
+constexpr double kNeighborMargin = 0.15;
+// Cells of the input grid of a stage, as a fraction of h: rows clipped to the ball then read
+// little more than the ball itself.
+constexpr double kInputCellRatio = 0.5;
+// Cells of the sample grid, rebuilt every iteration (the samples move).
+constexpr double kSampleCellRatio = 0.5;
+
+struct InputRuns
+{
+  Eigen::Vector3d anchor = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<UniformGrid::Run> runs;
+};
+} // namespace
+
 int
 contractAtRadius(const Points& points,
                  const std::vector<double>& weights,
-                 const NeighborSearch& search,
                  SampleState& samples,
                  double h,
                  const Parameters& params,
@@ -31,31 +51,46 @@ contractAtRadius(const Points& points,
 
   const int nthreads = resolveThreads(params.threads);
   (void)nthreads;
+  PackedCloud input;
+  input.build(points, weights, kInputCellRatio * h);
+  std::vector<InputRuns> input_runs(moving.size());
   std::vector<Eigen::Vector3d> next(moving.size());
   std::vector<double> moved(moving.size());
-  UniformGrid grid;
+  PackedCloud others;
   int iteration = 0;
   while (iteration < params.max_iterations_per_stage) {
     ++iteration;
-    grid.build(samples.positionsWhere([&](std::size_t i) { return !samples.isRemoved(i); }), h);
+    // Removed samples are NaN here, which the grid leaves out.
+    others.build(samples.positionsWhere([&](std::size_t i) { return !samples.isRemoved(i); }), {},
+                 kSampleCellRatio * h);
     const auto n = static_cast<std::ptrdiff_t>(moving.size());
 #pragma omp parallel num_threads(nthreads) if (n > 64)
     {
-      std::vector<int> qi, si;
-      std::vector<double> qd, sd;
+      std::vector<UniformGrid::Run> sample_runs;
 #pragma omp for schedule(dynamic, 16)
       for (std::ptrdiff_t m = 0; m < n; ++m) {
         const auto i = static_cast<std::size_t>(moving[static_cast<std::size_t>(m)]);
         const Eigen::Vector3d& x = samples.x[i];
-        search.radiusSearch(x, h, qi, qd);
-        grid.radiusSearch(x, h, si, sd);
-        si.erase(std::remove(si.begin(), si.end(), static_cast<int>(i)), si.end());
-        // sigma_i^k of Eq. (4): the directionality at the current iterate.
-        const double sigma = computeDirectionality(x, samples.x, si, h).sigma;
-        next[static_cast<std::size_t>(m)] = contractionStep(x, points, weights, qi, qd, samples.x,
-                                                            si, sigma, params.mu, h,
-                                                            params.attraction_weight);
-        moved[static_cast<std::size_t>(m)] = (next[static_cast<std::size_t>(m)] - x).norm();
+        InputRuns& cache = input_runs[static_cast<std::size_t>(m)];
+        const double margin = kNeighborMargin * h;
+        // A sliver of slack for the rounding of the stored coordinates.
+        if (!((x - cache.anchor).norm() <= 0.99 * margin)) {
+          input.grid().radiusRuns(x, h + margin, cache.runs);
+          cache.anchor = x;
+        }
+        const AttractionSums a = packedAttraction(input, cache.runs, x, h, params.attraction_weight);
+        Eigen::Vector3d y = x; // nothing to contract onto: the sample waits for a larger h
+        if (a.total > 0.0) {
+          others.grid().radiusRuns(x, h, sample_runs);
+          const SampleSums b = packedSampleSums(others, sample_runs, x, static_cast<int>(i), h);
+          // sigma_i^k of Eq. (2) at the current iterate, then Eq. (4).
+          const double sigma = directionalityFromCovariance(b.covariance, b.neighbors, h).sigma;
+          y = x + a.offset / a.total;
+          if (b.total > 0.0)
+            y += params.mu * sigma * (b.offset / b.total);
+        }
+        next[static_cast<std::size_t>(m)] = y;
+        moved[static_cast<std::size_t>(m)] = (y - x).norm();
       }
     }
     double total = 0.0; // serial sum: the same result whatever the thread count

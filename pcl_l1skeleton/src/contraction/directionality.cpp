@@ -24,6 +24,14 @@ computeDirectionality(const Eigen::Vector3d& x,
     c.noalias() += w * d * d.transpose();
     ++result.neighbors;
   }
+  return directionalityFromCovariance(c, result.neighbors, h);
+}
+
+Directionality
+directionalityFromCovariance(const Eigen::Matrix3d& c, int neighbors, double h)
+{
+  Directionality result;
+  result.neighbors = neighbors;
   const double trace = c.trace();
   // Relative test: coincident samples give a zero matrix, in which no direction exists.
   if (!(trace > 1e-24 * h * h))

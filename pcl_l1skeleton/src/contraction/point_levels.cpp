@@ -24,7 +24,6 @@ constexpr std::size_t kProbes = 64;
 PointLevels::PointLevels(const Points& points,
                          const std::vector<double>& weights,
                          const NeighborSearch& search,
-                         double base_cell,
                          std::uint64_t seed)
   : base_(points), base_weights_(weights), base_search_(search)
 {
@@ -49,8 +48,6 @@ PointLevels::PointLevels(const Points& points,
     points_.push_back(std::move(level));
     weights_.push_back(std::move(w));
   }
-  for (std::size_t k = 0; k < points_.size(); ++k)
-    searches_.push_back(std::make_unique<GridSearch>(points_[k], base_cell));
 }
 
 int

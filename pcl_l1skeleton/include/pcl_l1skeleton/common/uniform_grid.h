@@ -5,6 +5,7 @@
 
 #include <pcl_l1skeleton/common/neighbor_search.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -71,9 +72,30 @@ public:
     return cell_;
   }
 
+  /** \brief A range [first, second) of positions in sortedIndices(). */
+  using Run = std::array<std::uint32_t, 2>;
+
+  /** \brief The runs of sortedIndices() whose cells meet the ball of the given radius
+   *  around query, in ascending order: a superset of the points within the radius, which
+   *  radiusSearch() returns in the same order. For loops that keep their own copy of the
+   *  points in cell order (single precision, structure of arrays) and stream through it. */
+  void
+  radiusRuns(const Eigen::Vector3d& query, double radius, std::vector<Run>& runs) const;
+
+  /** \brief The indices of the finite points, sorted by cell (ties by index). */
+  const std::vector<int>&
+  sortedIndices() const
+  {
+    return sorted_;
+  }
+
 private:
   std::int64_t
   cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const;
+
+  template <typename Visit>
+  void
+  forEachRun(const Eigen::Vector3d& query, double radius, Visit&& visit) const;
 
   void
   visitCells(const Eigen::Vector3d& query,
@@ -84,6 +106,9 @@ private:
   void
   index(double cell_size);
 
+  void
+  gatherSortedPoints();
+
   Points owned_;                 // the copy made by build()
   const Points* pts_ = nullptr;  // the points indexed: owned_ or the caller's
   double cell_ = 1.0;
@@ -93,6 +118,7 @@ private:
   // Dense layout: cell_start_[c] .. cell_start_[c+1] index into sorted_.
   std::vector<std::uint32_t> cell_start_;
   std::vector<int> sorted_;
+  Points sorted_points_; // the coordinates of sorted_, in the same order
   // Hashed layout (very sparse occupancy): sorted keys with their ranges.
   std::vector<std::int64_t> keys_;
   std::vector<std::uint32_t> key_start_;

@@ -3,7 +3,6 @@
  */
 #pragma once
 
-#include <pcl_l1skeleton/common/neighbor_search.h>
 #include <pcl_l1skeleton/common/sample_state.h>
 #include <pcl_l1skeleton/parameters.h>
 
@@ -19,12 +18,13 @@ using IterationCallback = std::function<void(int iteration)>;
 
 /** \brief Contract the moving samples at a fixed radius h by the fixed-point iteration of
  *  Eq. (4) (Section 4.1) until the mean movement falls below tolerance * h or the iteration
- *  cap is reached. Frozen branch samples stay put but take part in the repulsion and the
+ *  cap is reached. The sums run in single precision over the points in cell order
+ *  (PackedCloud, packedAttraction(), packedSampleSums()); attractionTerm(), repulsionTerm()
+ *  and computeDirectionality() are their double-precision references. Frozen branch samples stay put but take part in the repulsion and the
  *  PCA of their neighbours. The update is of Jacobi type (all samples move from the same
  *  iterate), so the result does not depend on the order or the number of threads.
  * \param[in] points input points Q
  * \param[in] weights per input point 1/d_j (empty: no density weighting)
- * \param[in] search radius search over Q
  * \param[in,out] samples sample positions and labels
  * \param[in] h neighbourhood radius of this stage
  * \param[in] params mu, attraction weight, iteration cap, tolerance, threads
@@ -33,7 +33,6 @@ using IterationCallback = std::function<void(int iteration)>;
 int
 contractAtRadius(const Points& points,
                  const std::vector<double>& weights,
-                 const NeighborSearch& search,
                  SampleState& samples,
                  double h,
                  const Parameters& params,

@@ -35,5 +35,13 @@ computeDirectionality(const Eigen::Vector3d& x,
                       const std::vector<int>& neighbors,
                       double h);
 
+/** \brief Eq. (2) from a weighted covariance sum_i' theta(|d|) d d^T already summed over
+ *  the given number of neighbours: what computeDirectionality() does after its sum.
+ *  \param[in] covariance the weighted covariance
+ *  \param[in] neighbors how many samples contributed
+ *  \param[in] h the neighbourhood radius (scale of the degeneracy test) */
+Directionality
+directionalityFromCovariance(const Eigen::Matrix3d& covariance, int neighbors, double h);
+
 } // namespace l1skeleton
 } // namespace pcl

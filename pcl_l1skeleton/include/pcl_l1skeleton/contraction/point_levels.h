@@ -3,12 +3,10 @@
  */
 #pragma once
 
-#include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/common/neighbor_search.h>
 #include <pcl_l1skeleton/common/point_types.h>
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 namespace pcl
@@ -29,13 +27,11 @@ class PointLevels
 public:
   /** \param[in] points the input Q (level 0; must outlive this object)
    *  \param[in] weights per point 1/d_j, or empty for no density weighting
-   *  \param[in] search the search over points, used for level 0
-   *  \param[in] base_cell the base cell of the coarser levels' grids
+   *  \param[in] search the search over points, to measure neighbourhoods (levelFor())
    *  \param[in] seed seed of the permutation */
   PointLevels(const Points& points,
               const std::vector<double>& weights,
               const NeighborSearch& search,
-              double base_cell,
               std::uint64_t seed);
 
   /** \brief Number of levels (level k has about |Q| / 2^k points, at least min_points). */
@@ -58,12 +54,6 @@ public:
     return level == 0 ? base_weights_ : weights_[static_cast<std::size_t>(level - 1)];
   }
 
-  const NeighborSearch&
-  search(int level) const
-  {
-    return level == 0 ? base_search_ : *searches_[static_cast<std::size_t>(level - 1)];
-  }
-
   /** \brief The coarsest level whose neighbourhoods of radius h around the given positions
    *  hold on average at least target_neighbors points (0 when none does). */
   int
@@ -75,7 +65,6 @@ private:
   const NeighborSearch& base_search_;
   std::vector<Points> points_;
   std::vector<std::vector<double>> weights_;
-  std::vector<std::unique_ptr<GridSearch>> searches_;
 };
 
 } // namespace l1skeleton

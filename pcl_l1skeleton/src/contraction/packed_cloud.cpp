@@ -1,0 +1,41 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/contraction/packed_cloud.h>
+
+#include <limits>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+void
+PackedCloud::build(const Points& points, const std::vector<double>& weights, double cell_size)
+{
+  grid_.build(points, cell_size);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  Eigen::Vector3d hi = -lo;
+  for (const auto& p : points)
+    if (p.allFinite()) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  origin_ = (lo.array() <= hi.array()).all() ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
+  index_ = grid_.sortedIndices();
+  const std::size_t n = index_.size();
+  x_.resize(n);
+  y_.resize(n);
+  z_.resize(n);
+  w_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto j = static_cast<std::size_t>(index_[k]);
+    const Eigen::Vector3d p = points[j] - origin_;
+    x_[k] = static_cast<float>(p.x());
+    y_[k] = static_cast<float>(p.y());
+    z_[k] = static_cast<float>(p.z());
+    w_[k] = weights.empty() ? 1.0f : static_cast<float>(weights[j]);
+  }
+}
+
+} // namespace l1skeleton
+} // namespace pcl
