@@ -299,8 +299,10 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
     if (best.size() >= want || radius > 2.0 * extent + (query - origin_).norm())
       break;
   }
-  std::sort(best.begin(), best.end());
-  best.resize(std::min(best.size(), want));
+  // Only the k nearest need an order (ties by index: pairs compare totally).
+  const std::size_t keep = std::min(best.size(), want);
+  std::partial_sort(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(keep), best.end());
+  best.resize(keep);
   for (const auto& b : best) {
     indices.push_back(b.second);
     sqr_distances.push_back(b.first);

@@ -23,7 +23,7 @@ namespace
 constexpr double kNeighborMargin = 0.15;
 // Cells of the input grid of a stage, as a fraction of h: rows clipped to the ball then read
 // little more than the ball itself.
-constexpr double kInputCellRatio = 0.5;
+constexpr double kInputCellRatio = 0.25;
 // Cells of the sample grid, rebuilt every iteration (the samples move).
 constexpr double kSampleCellRatio = 0.5;
 
