@@ -66,13 +66,18 @@ attractionLoop(const float* px, const float* py, const float* pz, const float* p
   float sx = 0.0f, sy = 0.0f, sz = 0.0f, st = 0.0f;
 #pragma omp simd reduction(+ : sx, sy, sz, st)
   for (std::ptrdiff_t j = 0; j < n; ++j) {
-    const float dx = px[j] - q[0], dy = py[j] - q[1], dz = pz[j] - q[2];
+    float dx = px[j] - q[0], dy = py[j] - q[1], dz = pz[j] - q[2];
     const float d2 = dx * dx + dy * dy + dz * dz;
     const float inv = L1 ? 1.0f / std::sqrt(std::max(d2, g2)) : 1.0f;
     // The kernel is evaluated on every lane and then masked: a conditional call would
     // keep the loop from vectorizing.
     float a = negExp(k * d2) * pw[j] * inv;
     a = d2 <= h2 ? a : 0.0f;
+    // A masked entry may be so far away that its offset overflowed: 0 * inf would poison
+    // the sums.
+    dx = a > 0.0f ? dx : 0.0f;
+    dy = a > 0.0f ? dy : 0.0f;
+    dz = a > 0.0f ? dz : 0.0f;
     sx += a * dx;
     sy += a * dy;
     sz += a * dz;
@@ -95,13 +100,16 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx, st
   int c = 0;
 #pragma omp simd reduction(+ : cxx, cxy, cxz, cyy, cyz, czz, ox, oy, oz, ot, c)
   for (std::ptrdiff_t j = 0; j < n; ++j) {
-    const float dx = q[0] - px[j], dy = q[1] - py[j], dz = q[2] - pz[j];
+    float dx = q[0] - px[j], dy = q[1] - py[j], dz = q[2] - pz[j];
     const float d2 = dx * dx + dy * dy + dz * dz;
     // Masks rather than one combined condition: this form vectorizes. theta(h) = exp(-4)
     // is far above zero, so t > 0 exactly for the entries that count.
     float t = negExp(k * d2);
     t = d2 <= h2 ? t : 0.0f;
     t = idx[j] != skip ? t : 0.0f;
+    dx = t > 0.0f ? dx : 0.0f; // as in attractionLoop: no 0 * inf
+    dy = t > 0.0f ? dy : 0.0f;
+    dz = t > 0.0f ? dz : 0.0f;
     const float b = t / std::max(d2, g2);
     cxx += t * dx * dx;
     cxy += t * dx * dy;
