@@ -43,6 +43,30 @@ assignPointsToNodes(const Points& points,
   return node_of;
 }
 
+namespace
+{
+// Points are scanned in blocks of this many, each block's node pairs counted on their own
+// and the counts summed at the end: the pairs of a whole cloud (many per point) never need
+// to be held at once, and the result does not depend on how blocks go to threads.
+constexpr std::ptrdiff_t kContactBlock = 4096;
+
+// Sorted (pair, count) of a list of node pairs.
+std::vector<NodeContact>
+countPairs(std::vector<Edge>& pairs)
+{
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<NodeContact> counted;
+  for (std::size_t i = 0; i < pairs.size();) {
+    std::size_t k = i;
+    while (k < pairs.size() && pairs[k] == pairs[i])
+      ++k;
+    counted.push_back({pairs[i], static_cast<int>(k - i)});
+    i = k;
+  }
+  return counted;
+}
+} // namespace
+
 std::vector<NodeContact>
 surfaceContacts(const Points& points,
                 const NeighborSearch& search,
@@ -51,42 +75,47 @@ surfaceContacts(const Points& points,
                 int threads)
 {
   const auto n = static_cast<std::ptrdiff_t>(points.size());
+  const std::ptrdiff_t blocks = (n + kContactBlock - 1) / kContactBlock;
+  std::vector<std::vector<NodeContact>> per_block(static_cast<std::size_t>(blocks));
   const int nthreads = resolveThreads(threads);
-  // Per point the node pairs it sees; merged serially afterwards so that the result does
-  // not depend on the thread count.
-  std::vector<std::vector<Edge>> seen(points.size());
   (void)nthreads;
-#pragma omp parallel num_threads(nthreads) if (n > 2000)
+#pragma omp parallel num_threads(nthreads) if (blocks > 1)
   {
     std::vector<int> idx;
     std::vector<double> d2;
-#pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t j = 0; j < n; ++j) {
-      const int a = node_of_point[static_cast<std::size_t>(j)];
-      if (a < 0)
-        continue;
-      search.radiusSearch(points[static_cast<std::size_t>(j)], eps, idx, d2);
-      auto& out = seen[static_cast<std::size_t>(j)];
-      for (const int k : idx) {
-        if (k <= j)
-          continue; // each point pair once
-        const int b = node_of_point[static_cast<std::size_t>(k)];
-        if (b >= 0 && b != a)
-          out.push_back({std::min(a, b), std::max(a, b)});
+    std::vector<Edge> pairs;
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t blk = 0; blk < blocks; ++blk) {
+      pairs.clear();
+      const std::ptrdiff_t end = std::min(n, (blk + 1) * kContactBlock);
+      for (std::ptrdiff_t j = blk * kContactBlock; j < end; ++j) {
+        const int a = node_of_point[static_cast<std::size_t>(j)];
+        if (a < 0)
+          continue;
+        search.radiusSearch(points[static_cast<std::size_t>(j)], eps, idx, d2);
+        for (const int k : idx) {
+          if (k <= j)
+            continue; // each point pair once
+          const int b = node_of_point[static_cast<std::size_t>(k)];
+          if (b >= 0 && b != a)
+            pairs.push_back({std::min(a, b), std::max(a, b)});
+        }
       }
+      per_block[static_cast<std::size_t>(blk)] = countPairs(pairs);
     }
   }
-  std::vector<Edge> all;
-  for (const auto& s : seen)
-    all.insert(all.end(), s.begin(), s.end());
-  std::sort(all.begin(), all.end());
+  // Sum the counts of each pair over the blocks (serially: the same whatever the threads).
+  std::vector<NodeContact> all;
+  for (const auto& c : per_block)
+    all.insert(all.end(), c.begin(), c.end());
+  std::sort(all.begin(), all.end(),
+            [](const NodeContact& x, const NodeContact& y) { return x.nodes < y.nodes; });
   std::vector<NodeContact> contacts;
-  for (std::size_t i = 0; i < all.size();) {
-    std::size_t k = i;
-    while (k < all.size() && all[k] == all[i])
-      ++k;
-    contacts.push_back({all[i], static_cast<int>(k - i)});
-    i = k;
+  for (const auto& c : all) {
+    if (!contacts.empty() && contacts.back().nodes == c.nodes)
+      contacts.back().count += c.count;
+    else
+      contacts.push_back(c);
   }
   return contacts;
 }

@@ -1,0 +1,74 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * assignPointsToNodes and surfaceContacts against brute force: each point goes to its
+ * nearest node within that node's limit, and each pair of nodes counts the pairs of their
+ * points closer than eps, whatever the thread count.
+ */
+#include <pcl_l1skeleton/common/grid_search.h>
+#include <pcl_l1skeleton/graph/surface_adjacency.h>
+
+#include "unit/unit_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <vector>
+
+namespace
+{
+using pcl::l1skeleton::Edge;
+using pcl::l1skeleton::Points;
+
+TEST(SurfaceAdjacency, PointsGoToTheirNearestNodeWithinItsLimit)
+{
+  const Points points = unit::boxCloud(3000, -1.0, 1.0, 1);
+  const Points nodes = unit::boxCloud(40, -1.0, 1.0, 2);
+  unit::Random rng(3);
+  std::vector<double> limit(nodes.size());
+  for (auto& l : limit)
+    l = rng.uniform(0.05, 0.5);
+  for (const int threads : {1, 2, 3}) {
+    const auto got = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.2, threads);
+    ASSERT_EQ(got.size(), points.size());
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      std::size_t best = 0;
+      for (std::size_t v = 1; v < nodes.size(); ++v)
+        if ((nodes[v] - points[j]).squaredNorm() < (nodes[best] - points[j]).squaredNorm())
+          best = v;
+      const bool within = (nodes[best] - points[j]).norm() <= limit[best];
+      EXPECT_EQ(got[j], within ? static_cast<int>(best) : -1) << j;
+    }
+  }
+}
+
+TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
+{
+  // More points than one block of the scan, so that counts are summed across blocks.
+  const Points points = unit::boxCloud(9000, -1.0, 1.0, 4);
+  const Points nodes = unit::boxCloud(25, -1.0, 1.0, 5);
+  const std::vector<double> limit(nodes.size(), 0.6);
+  const auto node_of = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.2, 1);
+  const double eps = 0.06;
+  std::map<Edge, int> want;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) {
+      const int a = node_of[i], b = node_of[j];
+      if (a >= 0 && b >= 0 && a != b && (points[i] - points[j]).norm() <= eps)
+        ++want[{std::min(a, b), std::max(a, b)}];
+    }
+  ASSERT_GT(want.size(), 20u);
+  const pcl::l1skeleton::GridSearch search(points, eps / 4.0);
+  for (const int threads : {1, 2, 4}) {
+    const auto got = pcl::l1skeleton::surfaceContacts(points, search, node_of, eps, threads);
+    ASSERT_EQ(got.size(), want.size()) << threads;
+    auto w = want.begin();
+    for (const auto& c : got) {
+      EXPECT_EQ(c.nodes, w->first);
+      EXPECT_EQ(c.count, w->second);
+      ++w;
+    }
+  }
+}
+
+} // namespace
