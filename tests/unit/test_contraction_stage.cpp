@@ -154,6 +154,50 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
   }
 }
 
+TEST(ContractionStage, CrowdedSampleNeighbourhoodsAreSubsampled)
+{
+  // 2500 samples on the cylinder: over 300 within h of each. The first iteration
+  // uses them all and is Eq. (4) exactly; the second reads a subset of the samples, whose
+  // repulsion and PCA must still be those of the full set, up to the estimate's noise.
+  Fixture f = cylinderFixture(12);
+  f.params.max_iterations_per_stage = 2;
+  const double h = 2.0;
+  SampleState s(f.q);
+  Points after_first;
+  contractAtRadius(f.q, f.weights, s, h, f.params, [&](int it) {
+    if (it == 1)
+      after_first = s.x;
+  });
+  ASSERT_EQ(after_first.size(), s.size());
+  double worst = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < s.size(); i += 25) {
+    const Eigen::Vector3d& x = after_first[i];
+    if (x.z() < 1.5 || x.z() > 4.5)
+      continue; // away from the ends, where neighbourhoods are half as full
+    std::vector<int> qi, si;
+    std::vector<double> qd;
+    for (std::size_t j = 0; j < f.q.size(); ++j)
+      if ((f.q[j] - x).squaredNorm() <= h * h) {
+        qi.push_back(static_cast<int>(j));
+        qd.push_back((f.q[j] - x).squaredNorm());
+      }
+    for (std::size_t k = 0; k < after_first.size(); ++k)
+      if (k != i && (after_first[k] - x).squaredNorm() <= h * h)
+        si.push_back(static_cast<int>(k));
+    ASSERT_GT(si.size(), 300u); // crowded enough to be subsampled
+    const double sigma = pcl::l1skeleton::computeDirectionality(x, after_first, si, h).sigma;
+    const Eigen::Vector3d want = pcl::l1skeleton::contractionStep(
+        x, f.q, f.weights, qi, qd, after_first, si, sigma, f.params.mu, h,
+        f.params.attraction_weight);
+    worst = std::max(worst, (s.x[i] - want).norm());
+    moved = std::max(moved, (want - x).norm());
+  }
+  // The subset's repulsion is an estimate from 150+ samples: off by a few hundredths of h
+  // at worst, a fraction of the step itself, and it averages out over the iterations.
+  EXPECT_LT(worst, 0.02 * h);
+  EXPECT_LT(worst, 0.25 * moved);
+}
+
 TEST(ContractionStage, FrozenAndRemovedSamplesStayPut)
 {
   const Fixture f = cylinderFixture(3);

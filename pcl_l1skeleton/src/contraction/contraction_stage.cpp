@@ -26,6 +26,14 @@ constexpr double kNeighborMargin = 0.15;
 constexpr double kInputCellRatio = 0.25;
 // Cells of the sample grid, rebuilt every iteration (the samples move).
 constexpr double kSampleCellRatio = 0.5;
+// The repulsion and the PCA of Eq. (2) are weighted means over the samples within h, and
+// contracted samples crowd onto the skeleton: with 5% of a large cloud, a neighbourhood
+// holds many hundreds of them. When the neighbourhoods of the last iteration held on
+// average at least twice this many, only every 2^k-th sample (by index; the samples are a
+// random draw) takes part, with 2^k the largest power of two that keeps this many: the
+// same estimate of those means, as PointLevels gives for the input, at a fraction of the
+// cost.
+constexpr double kTargetSampleNeighbors = 150.0;
 
 struct InputRuns
 {
@@ -57,12 +65,17 @@ contractAtRadius(const Points& points,
   std::vector<Eigen::Vector3d> next(moving.size());
   std::vector<double> moved(moving.size());
   PackedCloud others;
+  std::vector<int> sample_count(moving.size(), 0);
+  std::size_t stride = 1; // every stride-th sample takes part in the sample sums
   int iteration = 0;
   while (iteration < params.max_iterations_per_stage) {
     ++iteration;
-    // Removed samples are NaN here, which the grid leaves out.
-    others.build(samples.positionsWhere([&](std::size_t i) { return !samples.isRemoved(i); }), {},
-                 kSampleCellRatio * h);
+    // Removed samples (and those left out by the stride) are NaN here, which the grid
+    // leaves out.
+    others.build(samples.positionsWhere([&](std::size_t i) {
+      return !samples.isRemoved(i) && i % stride == 0;
+    }),
+                 {}, kSampleCellRatio * h);
     const auto n = static_cast<std::ptrdiff_t>(moving.size());
 #pragma omp parallel num_threads(nthreads) if (n > 64)
     {
@@ -83,6 +96,7 @@ contractAtRadius(const Points& points,
         if (a.total > 0.0) {
           others.grid().radiusRuns(x, h, sample_runs);
           const SampleSums b = packedSampleSums(others, sample_runs, x, static_cast<int>(i), h);
+          sample_count[static_cast<std::size_t>(m)] = b.neighbors;
           // sigma_i^k of Eq. (2) at the current iterate, then Eq. (4).
           const double sigma = directionalityFromCovariance(b.covariance, b.neighbors, h).sigma;
           y = x + a.offset / a.total;
@@ -93,11 +107,18 @@ contractAtRadius(const Points& points,
         moved[static_cast<std::size_t>(m)] = (y - x).norm();
       }
     }
-    double total = 0.0; // serial sum: the same result whatever the thread count
+    double total = 0.0; // serial sums: the same result whatever the thread count
+    double neighbors = 0.0;
     for (std::size_t m = 0; m < moving.size(); ++m) {
       samples.x[static_cast<std::size_t>(moving[m])] = next[m];
       total += moved[m];
+      neighbors += sample_count[m];
     }
+    // The stride of the next iteration, from the full neighbourhood size this one implies.
+    const double full = neighbors / static_cast<double>(moving.size()) * static_cast<double>(stride);
+    stride = 1;
+    while (full / static_cast<double>(2 * stride) >= kTargetSampleNeighbors)
+      stride *= 2;
     if (on_iteration)
       on_iteration(iteration);
     if (total / static_cast<double>(moving.size()) < params.convergence_tolerance * h)

@@ -20,7 +20,9 @@ using IterationCallback = std::function<void(int iteration)>;
  *  Eq. (4) (Section 4.1) until the mean movement falls below tolerance * h or the iteration
  *  cap is reached. The sums run in single precision over the points in cell order
  *  (PackedCloud, packedAttraction(), packedSampleSums()); attractionTerm(), repulsionTerm()
- *  and computeDirectionality() are their double-precision references. Frozen branch samples stay put but take part in the repulsion and the
+ *  and computeDirectionality() are their double-precision references. Where the last
+ *  iteration's sample neighbourhoods held more than 300 samples on average, the repulsion
+ *  and the PCA read every 2^k-th sample only (at least 150 per neighbourhood remain). Frozen branch samples stay put but take part in the repulsion and the
  *  PCA of their neighbours. The update is of Jacobi type (all samples move from the same
  *  iterate), so the result does not depend on the order or the number of threads.
  * \param[in] points input points Q
