@@ -20,7 +20,7 @@ namespace
 // kNeighborMargin h from there: samples move a few thousandths of h per iteration, so one
 // query serves many iterations, and the points within h are still exactly those of a
 // fresh query (the kernels test every entry against h).
-constexpr double kNeighborMargin = 0.15;
+constexpr double kNeighborMargin = 0.08;
 // Cells of the input grid of a stage, as a fraction of h: rows clipped to the ball then read
 // little more than the ball itself.
 constexpr double kInputCellRatio = 0.25;
