@@ -80,6 +80,31 @@ cylinderFixture(std::uint64_t seed)
   return f;
 }
 
+// Eq. (4) for sample i from the given iterate, in double precision over brute-force
+// neighbourhoods: the input points within h, and the other samples within h that are not
+// removed, with sigma from Eq. (2). sample_neighbors, if given, receives how many samples.
+Eigen::Vector3d
+referenceStep(const Fixture& f, const SampleState& at, std::size_t i, double h,
+              std::size_t* sample_neighbors = nullptr)
+{
+  const Eigen::Vector3d& x = at.x[i];
+  std::vector<int> qi, si;
+  std::vector<double> qd;
+  for (std::size_t j = 0; j < f.q.size(); ++j)
+    if ((f.q[j] - x).squaredNorm() <= h * h) {
+      qi.push_back(static_cast<int>(j));
+      qd.push_back((f.q[j] - x).squaredNorm());
+    }
+  for (std::size_t k = 0; k < at.size(); ++k)
+    if (k != i && !at.isRemoved(k) && (at.x[k] - x).squaredNorm() <= h * h)
+      si.push_back(static_cast<int>(k));
+  if (sample_neighbors)
+    *sample_neighbors = si.size();
+  const double sigma = pcl::l1skeleton::computeDirectionality(x, at.x, si, h).sigma;
+  return pcl::l1skeleton::contractionStep(x, f.q, f.weights, qi, qd, at.x, si, sigma, f.params.mu,
+                                          h, f.params.attraction_weight);
+}
+
 TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
 {
   // Radius 1: a neighbourhood beyond the radius reaches across the tube and pulls the
@@ -135,20 +160,7 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
         EXPECT_EQ(s.x[i], before.x[i]);
         continue;
       }
-      const Eigen::Vector3d& x = before.x[i];
-      std::vector<int> qi, si;
-      std::vector<double> qd;
-      for (std::size_t j = 0; j < f.q.size(); ++j)
-        if ((f.q[j] - x).squaredNorm() <= h * h) {
-          qi.push_back(static_cast<int>(j));
-          qd.push_back((f.q[j] - x).squaredNorm());
-        }
-      for (std::size_t k = 0; k < before.size(); ++k)
-        if (k != i && !before.isRemoved(k) && (before.x[k] - x).squaredNorm() <= h * h)
-          si.push_back(static_cast<int>(k));
-      const double sigma = pcl::l1skeleton::computeDirectionality(x, before.x, si, h).sigma;
-      const Eigen::Vector3d want = pcl::l1skeleton::contractionStep(
-          x, f.q, f.weights, qi, qd, before.x, si, sigma, f.params.mu, h, kind);
+      const Eigen::Vector3d want = referenceStep(f, before, i, h);
       EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i;
     }
   }
@@ -163,32 +175,20 @@ TEST(ContractionStage, CrowdedSampleNeighbourhoodsAreSubsampled)
   f.params.max_iterations_per_stage = 2;
   const double h = 2.0;
   SampleState s(f.q);
-  Points after_first;
+  SampleState first;
   contractAtRadius(f.q, f.weights, s, h, f.params, [&](int it) {
     if (it == 1)
-      after_first = s.x;
+      first = s;
   });
-  ASSERT_EQ(after_first.size(), s.size());
+  ASSERT_EQ(first.size(), s.size());
   double worst = 0.0, moved = 0.0;
   for (std::size_t i = 0; i < s.size(); i += 25) {
-    const Eigen::Vector3d& x = after_first[i];
+    const Eigen::Vector3d& x = first.x[i];
     if (x.z() < 1.5 || x.z() > 4.5)
       continue; // away from the ends, where neighbourhoods are half as full
-    std::vector<int> qi, si;
-    std::vector<double> qd;
-    for (std::size_t j = 0; j < f.q.size(); ++j)
-      if ((f.q[j] - x).squaredNorm() <= h * h) {
-        qi.push_back(static_cast<int>(j));
-        qd.push_back((f.q[j] - x).squaredNorm());
-      }
-    for (std::size_t k = 0; k < after_first.size(); ++k)
-      if (k != i && (after_first[k] - x).squaredNorm() <= h * h)
-        si.push_back(static_cast<int>(k));
-    ASSERT_GT(si.size(), 300u); // crowded enough to be subsampled
-    const double sigma = pcl::l1skeleton::computeDirectionality(x, after_first, si, h).sigma;
-    const Eigen::Vector3d want = pcl::l1skeleton::contractionStep(
-        x, f.q, f.weights, qi, qd, after_first, si, sigma, f.params.mu, h,
-        f.params.attraction_weight);
+    std::size_t crowd = 0;
+    const Eigen::Vector3d want = referenceStep(f, first, i, h, &crowd);
+    ASSERT_GT(crowd, 300u); // crowded enough to be subsampled
     worst = std::max(worst, (s.x[i] - want).norm());
     moved = std::max(moved, (want - x).norm());
   }

@@ -136,20 +136,38 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx, st
   *count = c;
 }
 
+// The query in the cloud's frame and the constants of theta and of the guarded distance,
+// in single precision.
+struct Query
+{
+  float q[3];
+  float k;  // 4 / h^2: theta(r) = exp(-k r^2)
+  float g2; // (kMinDistanceRatio h)^2
+  float h2; // h^2
+};
+
+Query
+makeQuery(const PackedCloud& c, const Eigen::Vector3d& x, double h)
+{
+  const Eigen::Vector3d r = x - c.origin();
+  const float g = static_cast<float>(kMinDistanceRatio * h);
+  return {{static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())},
+          static_cast<float>(4.0 / (h * h)),
+          g * g,
+          static_cast<float>(h * h)};
+}
+
 // Summed in single precision (vector lanes); a neighbourhood holds a few hundred entries.
 template <bool L1>
 AttractionSums
 attractionOverRuns(const PackedCloud& c, const std::vector<UniformGrid::Run>& runs, const Eigen::Vector3d& x, double h)
 {
-  const Eigen::Vector3d xr = x - c.origin();
-  const float q[3] = {static_cast<float>(xr.x()), static_cast<float>(xr.y()), static_cast<float>(xr.z())};
-  const float g = static_cast<float>(kMinDistanceRatio * h);
+  const Query q = makeQuery(c, x, h);
   Gathered& e = scratch();
   e.fill(c, runs, false);
   float sums[4];
   attractionLoop<L1>(e.x.data(), e.y.data(), e.z.data(), e.w.data(),
-                     static_cast<std::ptrdiff_t>(e.x.size()), q, static_cast<float>(4.0 / (h * h)),
-                     g * g, static_cast<float>(h * h), sums);
+                     static_cast<std::ptrdiff_t>(e.x.size()), q.q, q.k, q.g2, q.h2, sums);
   AttractionSums out;
   out.offset = Eigen::Vector3d(sums[0], sums[1], sums[2]);
   out.total = sums[3];
@@ -175,16 +193,13 @@ packedSampleSums(const PackedCloud& samples,
                  int skip,
                  double h)
 {
-  const Eigen::Vector3d xr = x - samples.origin();
-  const float q[3] = {static_cast<float>(xr.x()), static_cast<float>(xr.y()), static_cast<float>(xr.z())};
-  const float g = static_cast<float>(kMinDistanceRatio * h);
+  const Query q = makeQuery(samples, x, h);
   Gathered& e = scratch();
   e.fill(samples, runs, true);
   float sums[10];
   int count = 0;
   sampleLoop(e.x.data(), e.y.data(), e.z.data(), e.index.data(),
-             static_cast<std::ptrdiff_t>(e.x.size()), q, skip, static_cast<float>(4.0 / (h * h)),
-             g * g, static_cast<float>(h * h), sums, &count);
+             static_cast<std::ptrdiff_t>(e.x.size()), q.q, skip, q.k, q.g2, q.h2, sums, &count);
   SampleSums out;
   out.covariance << sums[0], sums[1], sums[2], sums[1], sums[3], sums[4], sums[2], sums[4], sums[5];
   out.offset = Eigen::Vector3d(sums[6], sums[7], sums[8]);
