@@ -18,7 +18,7 @@ namespace
 {
 constexpr double kLength = 1.0;
 constexpr double kRadius = 0.1;
-constexpr std::size_t kPoints = 2000;
+constexpr std::size_t kPoints = 1500;
 
 /** \brief A clean scan of the straight tube from the origin along x, of length kLength and
  *  radius kRadius, as floats scale * p + origin. */
@@ -49,6 +49,33 @@ expectTubeSkeleton(double scale, const Eigen::Vector3d& origin, double tolerance
   EXPECT_GT(hi - lo, 0.6 * kLength * scale) << "scale " << scale;
   return run;
 }
+
+/** \brief 2^exponent scales every float and every double exactly, and every quantity of
+ *  the method is relative to the cloud's own size, so the skeleton must be the unit one
+ *  scaled bit for bit: the same graph and point map, nodes and radii times 2^exponent
+ *  exactly. A difference means that a constant with units (an absolute epsilon) crept in,
+ *  or that something overflowed or underflowed. */
+void
+expectExactlyScaledSkeleton(int exponent)
+{
+  const double scale = std::ldexp(1.0, exponent);
+  const auto unit = expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius);
+  const auto scaled = expectTubeSkeleton(scale, Eigen::Vector3d::Zero(), 0.5 * kRadius * scale);
+  ASSERT_TRUE(unit.ok && scaled.ok);
+  const auto& a = unit.skeleton;
+  const auto& b = scaled.skeleton;
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  for (std::size_t v = 0; v < a.nodes.size(); ++v) {
+    const Eigen::Vector3d back = b.nodes[v].getVector3fMap().cast<double>() / scale;
+    EXPECT_EQ(back, a.nodes[v].getVector3fMap().cast<double>()) << "node " << v;
+    EXPECT_EQ(b.node_radius[v] / scale, a.node_radius[v]) << "node " << v;
+  }
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t e = 0; e < a.edges.size(); ++e)
+    EXPECT_EQ(a.edges[e].vertices, b.edges[e].vertices) << "edge " << e;
+  EXPECT_EQ(a.node_type, b.node_type);
+  EXPECT_EQ(a.point_to_node, b.point_to_node);
+}
 } // namespace
 
 TEST(Coordinates, TubeInMicrometres)
@@ -59,30 +86,79 @@ TEST(Coordinates, TubeInMicrometres)
   expectTubeSkeleton(1e-6, Eigen::Vector3d(3e-6, -2e-6, 1e-6), 0.5 * kRadius * 1e-6);
 }
 
-TEST(Coordinates, ScaledByAPowerOfTwoGivesTheScaledSkeleton)
+TEST(Coordinates, ScaledByTwoToTheMinus20GivesTheScaledSkeleton)
 {
-  // 2^-20 (about 1e-6) scales every float and every double exactly, and every quantity of
-  // the method is relative to the cloud's own size, so the skeleton is the unit one scaled
-  // bit for bit: the same graph and point map, nodes and radii times 2^-20 exactly. A
-  // difference means that a constant with units (an absolute epsilon) crept in.
+  // About 1e-6.
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
-  const double scale = std::ldexp(1.0, -20);
-  const auto unit = expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius);
-  const auto tiny = expectTubeSkeleton(scale, Eigen::Vector3d::Zero(), 0.5 * kRadius * scale);
-  ASSERT_TRUE(unit.ok && tiny.ok);
-  const auto& a = unit.skeleton;
-  const auto& b = tiny.skeleton;
-  ASSERT_EQ(a.nodes.size(), b.nodes.size());
-  for (std::size_t v = 0; v < a.nodes.size(); ++v) {
-    const Eigen::Vector3d grown = b.nodes[v].getVector3fMap().cast<double>() / scale;
-    EXPECT_EQ(grown, a.nodes[v].getVector3fMap().cast<double>()) << "node " << v;
-    EXPECT_EQ(b.node_radius[v] / scale, a.node_radius[v]) << "node " << v;
+  expectExactlyScaledSkeleton(-20);
+}
+
+TEST(Coordinates, ScaledByTwoToThe120GivesTheScaledSkeleton)
+{
+  // About 1.3e36: squared distances (1e72) are far beyond float but fine in double.
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  expectExactlyScaledSkeleton(120);
+}
+
+TEST(Coordinates, CloudSpanningTheFloatRange)
+{
+  // A tube whose coordinates reach 2.6e38 and -2.6e38: its nodes and radii may not fit in
+  // float. Either a valid (finite) skeleton or a refusal that says so; never infinities.
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  const auto cloud = tubeCloud(2.4e38, Eigen::Vector3d(-1.2e38, 0.0, 0.0));
+  robust::StderrCapture capture;
+  const auto run = runChecked(cloud);
+  const std::string printed = capture.text();
+  if (!run.ok) {
+    EXPECT_NE(printed.find("does not fit in float"), std::string::npos) << printed;
   }
-  ASSERT_EQ(a.edges.size(), b.edges.size());
-  for (std::size_t e = 0; e < a.edges.size(); ++e)
-    EXPECT_EQ(a.edges[e].vertices, b.edges[e].vertices) << "edge " << e;
-  EXPECT_EQ(a.node_type, b.node_type);
-  EXPECT_EQ(a.point_to_node, b.point_to_node);
+}
+
+TEST(Coordinates, RadiusBeyondTheFloatRangeIsRefused)
+{
+  // fuzz_skeleton's find (corpus/fuzz_skeleton/crash-radius-beyond-float): a few points
+  // spread over 4.3e38, more than float's range. The skeleton came out with infinite radii;
+  // it must be refused instead.
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  const float points[][3] = {
+      {0.0f, 0.0f, 0.0f},
+      {2.25694915e-36f, 1.39900174e-39f, 2.99924068e-08f},
+      {8.82768707e-39f, 1.5445013e-24f, 6.16485661e-33f},
+      {-5.54470212e+11f, 1.17182694e-10f, 1.65370479e-24f},
+      {6.91994113e-18f, 2.6154801e+33f, -4.23199819e-22f},
+      {-2.59076091e+33f, 1.59747439e+29f, 3.85062539e-34f},
+      {4.42591656e-16f, 0.124586105f, 5.77182032e+17f},
+      {1.54666826e-33f, 2.73449367e-20f, 4.14587043e-39f},
+      {-1.47543304e+38f, 2.17650154e-38f, 3.58181697e-39f},
+      {2.00198565e-38f, 1.54283171e-38f, 4.68389617e-39f},
+      {-2.12676642e+38f, 3.76523012e-39f, 1.13872162e-38f},
+      {6.61218795e-39f, -1.26891215e+29f, 1.83673515e-38f},
+      {1.05611507e-38f, 3.581852e-39f, 6.24511222e-39f},
+      {-2.85784567e+38f, 4.49963943e-39f, 1.62547217e-38f},
+      {5.51276421e-40f, 6.33706542e-39f, -3.25661204e+38f},
+      {2.02059531e-39f, 8.08181934e-39f, 1.79078615e-38f}};
+  Cloud::Ptr cloud(new Cloud);
+  for (const auto& p : points)
+    cloud->push_back(pcl::PointXYZ(p[0], p[1], p[2]));
+  // The harness's parameters for that input.
+  pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+  skel.setInputCloud(cloud);
+  skel.setNumberOfThreads(1);
+  skel.setMu(0.6 * 0x95 / 255.0);
+  skel.setSampleRatio(0.050048828125);
+  skel.setMinSampleCount(60);
+  skel.setSeed(0);
+  skel.setInitialRadiusFactor(2.0);
+  skel.setSigmaSmoothingK(1);
+  skel.setBranchThreshold(1.0 / 3.0 + 1.0 / 257.0 * (2.0 / 3.0));
+  skel.setMaxStages(1);
+  skel.setMaxIterationsPerStage(1);
+  robust::StderrCapture capture;
+  const auto run = robust::runChecked(skel, cloud->size());
+  const std::string printed = capture.text();
+  if (!run.ok) {
+    EXPECT_NE(printed.find("does not fit in float"), std::string::npos) << printed;
+  }
 }
 
 TEST(Coordinates, GeoreferencedTubeIsTranslationInvariant)

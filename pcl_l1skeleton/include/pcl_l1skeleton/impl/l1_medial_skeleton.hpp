@@ -157,6 +157,20 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
   }
 
   const auto& g = result.graph;
+  // The output is float: a cloud that spans nearly float's whole range (coordinates near
+  // 3e38) can have nodes or radii beyond it, which would come out infinite.
+  constexpr double float_max = std::numeric_limits<float>::max();
+  bool fits = true;
+  for (std::size_t v = 0; v < g.nodes.size() && fits; ++v)
+    fits = (g.nodes[v] + offset).cwiseAbs().maxCoeff() <= float_max &&
+           std::abs(result.radius[v]) <= float_max;
+  if (!fits) {
+    PCL_ERROR("[pcl::%s::compute] The skeleton does not fit in float coordinates: the cloud "
+              "spans %g units, too close to the float range.\n",
+              getClassName().c_str(), (hi - lo).norm());
+    deinitCompute();
+    return false;
+  }
   skeleton.nodes.resize(g.nodes.size());
   for (std::size_t v = 0; v < g.nodes.size(); ++v) {
     const Eigen::Vector3d u = g.nodes[v] + offset;
