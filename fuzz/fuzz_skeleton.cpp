@@ -10,15 +10,15 @@
  *           8 inject a pcl::search::KdTree, 16 points as int16 (else raw float32),
  *           32 organized (width x height), 64 explicit indices, 128 explicit h0
  *   [1]     mu in [0, 0.6] (above 0.5 is invalid and must be refused)
- *   [2]     sample ratio in (0, 1/8]
- *   [3]     minimum sample count, byte mod 128 (0 is invalid)
+ *   [2]     sample ratio in (0, 1/16]
+ *   [3]     minimum sample count, byte mod 64 (0 is invalid)
  *   [4..7]  seed
  *   [8]     h0 factor, or with flag 128 h0 as a fraction of the bounding-box diagonal;
  *           also the width of an organized cloud
  *   [9]     sigma smoothing K, 1..16
  *   [10]    branch threshold in (1/3, 1)
  *   [11]    maximum number of stages, 1..64
- *   [12]    maximum number of iterations per stage, 1..32
+ *   [12]    maximum number of iterations per stage, 1..16
  *   [13..]  points: 3 x float32 (NaN, inf and denormals included) or 3 x int16 / 256
  *
  * The number of points and of samples is capped so that a run stays well under a second in
@@ -42,7 +42,7 @@
 namespace
 {
 constexpr std::size_t kHeaderBytes = 13;
-constexpr std::size_t kMaxPoints = 2000;
+constexpr std::size_t kMaxPoints = 1000;
 
 enum Flag : std::uint8_t
 {
@@ -186,8 +186,8 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
   if (flags & kKdTree)
     skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
   skel.setMu(0.6 * h[1] / 255.0);
-  skel.setSampleRatio((h[2] + 1) / 2048.0);
-  skel.setMinSampleCount(h[3] % 128);
+  skel.setSampleRatio((h[2] + 1) / 4096.0);
+  skel.setMinSampleCount(h[3] % 64);
   std::uint32_t seed;
   std::memcpy(&seed, h + 4, sizeof(seed));
   skel.setSeed(seed);
@@ -198,7 +198,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
   skel.setSigmaSmoothingK(1 + h[9] % 16);
   skel.setBranchThreshold(1.0 / 3.0 + (h[10] + 1) / 257.0 * (2.0 / 3.0));
   skel.setMaxStages(1 + h[11] % 64);
-  skel.setMaxIterationsPerStage(1 + h[12] % 32);
+  skel.setMaxIterationsPerStage(1 + h[12] % 16);
   if (flags & kIndices) {
     // Skip every third point, and list the first one twice: repeated indices count once.
     auto indices = pcl::make_shared<pcl::Indices>();

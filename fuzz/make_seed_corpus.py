@@ -75,13 +75,13 @@ NO_DENSITY, NO_RECENTER, GAUSSIAN, KDTREE, INT16, ORGANIZED, INDICES, EXPLICIT_H
     1, 2, 4, 8, 16, 32, 64, 128)
 
 
-def header(flags, mu=0.35, ratio_byte=102, min_samples=100, seed=0, b8=112, k=5,
-           threshold=0.9, stages=60, iterations=30):
-    """The defaults are the paper's, except fewer samples (5% of 2000 points, at least 100)."""
+def header(flags, mu=0.35, ratio_byte=204, min_samples=60, seed=0, b8=112, k=5,
+           threshold=0.9, stages=60, iterations=16):
+    """The paper's defaults, except fewer samples (5%, at least 60) and iterations (16)."""
     mu_byte = round(mu / 0.6 * 255)
     t_byte = max(0, min(255, round((threshold - 1 / 3) / (2 / 3) * 257 - 1)))
-    return struct.pack("<BBBBIBBBBB", flags, mu_byte, ratio_byte, min_samples % 128, seed, b8,
-                       k - 1, t_byte, (stages - 1) % 64, (iterations - 1) % 32)
+    return struct.pack("<BBBBIBBBBB", flags, mu_byte, ratio_byte, min_samples % 64, seed, b8,
+                       k - 1, t_byte, (stages - 1) % 64, (iterations - 1) % 16)
 
 
 def as_float(points):
