@@ -8,6 +8,8 @@ packages=(
   libpcl-dev libeigen3-dev libboost-dev libboost-graph-dev libflann-dev
   libgtest-dev googletest
   python3-catkin-pkg
+  # .ci/fuzz.sh: clang and its runtime libraries (libFuzzer, ASan, UBSan)
+  clang libclang-rt-dev
 )
 
 missing=()
