@@ -13,6 +13,7 @@ endif()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_L1SKELETON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_L1SKELETON_BUILD_TOOLS "Build the command-line tools" ON)
+option(PCL_L1SKELETON_BUILD_SAMPLES "Build the samples (PCL pipeline; ROS 1 node when found)" ON)
 option(PCL_L1SKELETON_WERROR "Treat compiler warnings as errors" OFF)
 option(PCL_L1SKELETON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PCL_L1SKELETON_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
@@ -133,6 +134,49 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_metric
   target_compile_options(pcl_l1_skeleton_metrics PRIVATE ${PCL_L1SKELETON_WARNINGS})
 endif()
 
+# --- samples: a PCL pipeline, and the ROS 1 node when roscpp is found ------------------------
+if(PCL_L1SKELETON_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+# The viewer alone needs PCL visualization (VTK rendering), looked for on its own so that a
+# PCL without it still builds everything else.
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_view.cpp)
+  find_package(PCL 1.10 QUIET COMPONENTS visualization)
+  if(PCL_VISUALIZATION_FOUND)
+    file(GLOB PCL_L1SKELETON_VIEW_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/tools/view_*.cpp)
+    add_executable(pcl_l1_skeleton_view ${LIB_DIR}/tools/pcl_l1_skeleton_view.cpp
+      ${PCL_L1SKELETON_VIEW_SOURCES})
+    target_include_directories(pcl_l1_skeleton_view SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(pcl_l1_skeleton_view PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+      ${PCL_VISUALIZATION_LIBRARIES} ${VTK_LIBRARIES})
+    target_compile_options(pcl_l1_skeleton_view PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  else()
+    message(STATUS "PCL visualization not found: pcl_l1_skeleton_view is not built")
+  endif()
+endif()
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_report.cpp)
+  add_executable(pcl_l1_skeleton_report ${LIB_DIR}/tools/pcl_l1_skeleton_report.cpp)
+  target_link_libraries(pcl_l1_skeleton_report PRIVATE pcl_l1skeleton pcl_l1skeleton_evaluation
+    pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+  target_compile_options(pcl_l1_skeleton_report PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  # The pictures come from the viewer, so building the report builds the viewer when it can.
+  if(TARGET pcl_l1_skeleton_view)
+    add_dependencies(pcl_l1_skeleton_report pcl_l1_skeleton_view)
+  endif()
+endif()
+# The benchmark (docs/benchmark.md) is a development tool: built, never installed. Its default
+# real scans are the shared ones the tests use, skipped when absent.
+if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_bench.cpp)
+  add_executable(pcl_l1_skeleton_bench ${LIB_DIR}/tools/pcl_l1_skeleton_bench.cpp)
+  target_link_libraries(pcl_l1_skeleton_bench PRIVATE pcl_l1skeleton pcl_l1skeleton_io
+    pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation)
+  target_compile_options(pcl_l1_skeleton_bench PRIVATE ${PCL_L1SKELETON_WARNINGS})
+  get_filename_component(PCL_L1SKELETON_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+  target_compile_definitions(pcl_l1_skeleton_bench PRIVATE
+    PCL_L1SKELETON_BENCH_DATA_DIR="${PCL_L1SKELETON_BENCH_DATA_DIR}")
+endif()
+
 # --- tests ----------------------------------------------------------------------------------
 if(PCL_L1SKELETON_BUILD_TESTS)
   enable_testing()
@@ -152,7 +196,7 @@ install(DIRECTORY ${LIB_DIR}/include/pcl_l1skeleton DESTINATION ${CMAKE_INSTALL_
 # Destinations are GNUInstallDirs' (lib, bin), the defaults of install(TARGETS).
 install(TARGETS pcl_l1skeleton_headers pcl_l1skeleton pcl_l1skeleton_io pcl_l1skeleton_synthetic
   pcl_l1skeleton_evaluation EXPORT pcl_l1skeletonTargets)
-foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics)
+foreach(tool pcl_l1_skeleton pcl_l1_skeleton_synth pcl_l1_skeleton_metrics pcl_l1_skeleton_view)
   if(TARGET ${tool})
     # Finds our shared libraries in the prefix when built with BUILD_SHARED_LIBS.
     set_target_properties(${tool} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

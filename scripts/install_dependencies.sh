@@ -10,6 +10,14 @@ packages=(
   python3-catkin-pkg
   # .ci/fuzz.sh: clang and its runtime libraries (libFuzzer, ASan, UBSan)
   clang libclang-rt-dev
+  # ROS 1 node (samples/ros) and its test against a real master (tests/ros_node)
+  libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libpcl-conversions-dev
+  python3-rosmaster python3-roslaunch
+  # Other tools read our skeleton files (tests/interop): Open3D the .ply, VTK the .obj
+  python3-open3d python3-vtk9 python3-numpy
+  # pcl_l1_skeleton_view's pictures: an X server without a screen and Mesa's software
+  # OpenGL to render in it, Pillow for the test that reads them back.
+  xvfb xauth libgl1-mesa-dri python3-pil
 )
 
 missing=()
