@@ -8,8 +8,9 @@ packages=(
   libpcl-dev libeigen3-dev libboost-dev libboost-graph-dev libflann-dev
   libgtest-dev googletest
   python3-catkin-pkg
-  # .ci/fuzz.sh: clang and its runtime libraries (libFuzzer, ASan, UBSan)
-  clang libclang-rt-dev
+  # .ci/fuzz.sh and .ci/sanitize.sh: clang, its runtime libraries (libFuzzer, ASan, UBSan)
+  # and its OpenMP runtime (without it clang builds the library single-threaded)
+  clang libclang-rt-dev libomp-dev
   # ROS 1 node (samples/ros) and its test against a real master (tests/ros_node)
   libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libpcl-conversions-dev
   python3-rosmaster python3-roslaunch
