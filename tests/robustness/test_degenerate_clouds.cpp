@@ -112,10 +112,12 @@ TEST_F(DegenerateClouds, ThousandsOfDuplicatesOfAFewPoints)
   runChecked(corners);
 
   // Twelve points along a helix, 400 copies each, interleaved.
-  const auto helix = robust::scanOf(pcl::l1skeleton::synthetic::makeHelix(), 12);
+  // The cloud is held by name: a range-for over *toCloud(...) would iterate a cloud whose
+  // only owner, the temporary pointer, is already gone (AddressSanitizer found it).
+  const auto helix = robust::toCloud(robust::scanOf(pcl::l1skeleton::synthetic::makeHelix(), 12));
   Cloud::Ptr few(new Cloud);
   for (int k = 0; k < 400; ++k)
-    for (const auto& p : *robust::toCloud(helix))
+    for (const auto& p : *helix)
       few->push_back(p);
   runChecked(few);
 }
