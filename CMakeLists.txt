@@ -37,6 +37,14 @@ if(PCL_L1SKELETON_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Debian's PCL and VTK are built without ASan, so their Eigen takes glibc's malloc as
+# 16-byte aligned; under ASan (__SANITIZE_ADDRESS__) Eigen would align its blocks by hand
+# instead, and a PCL object allocated on one side and freed on the other (a search octree
+# held by our class, freed in libpcl_octree) was a bad free. Our code follows the libraries
+# it links with; ASan's malloc is 16-byte aligned too.
+if(PCL_L1SKELETON_SANITIZE OR PCL_L1SKELETON_FUZZ)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 # Fuzzing instruments every library for coverage and the sanitizers; the fuzz targets add
 # libFuzzer's main (fuzz/CMakeLists.txt).
 if(PCL_L1SKELETON_FUZZ)
@@ -215,12 +223,13 @@ else()
   set(PCL_L1SKELETON_NEEDS_OPENMP OFF)
 endif()
 # A sanitized library makes sanitized users: they need the sanitizer runtimes, and their code
-# must be compiled the same way because Eigen's aligned allocation changes under ASan
-# (__SANITIZE_ADDRESS__ in Eigen/src/Core/util/Memory.h), so a cloud allocated in our code
-# and freed in theirs would otherwise be a bad free.
+# must allocate Eigen's aligned blocks as ours does (EIGEN_MALLOC_ALREADY_ALIGNED above), so
+# that a cloud allocated in our code and freed in theirs is not a bad free.
 if(PCL_L1SKELETON_SANITIZE)
   target_compile_options(pcl_l1skeleton_headers INTERFACE
     $<INSTALL_INTERFACE:-fsanitize=address,undefined;-fno-omit-frame-pointer>)
+  target_compile_definitions(pcl_l1skeleton_headers INTERFACE
+    $<INSTALL_INTERFACE:EIGEN_MALLOC_ALREADY_ALIGNED=1>)
   target_link_options(pcl_l1skeleton_headers INTERFACE
     $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
 endif()
