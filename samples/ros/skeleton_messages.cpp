@@ -162,13 +162,18 @@ toNodeCloud(const CurveSkeleton& skeleton, const std_msgs::Header& header)
   sensor_msgs::PointCloud2 msg;
   msg.header = header;
   sensor_msgs::PointCloud2Modifier modifier(msg);
+  // The fields are packed in this order, so the 4-byte ones come first and the point is
+  // padded to 24 bytes: every float and int32 of every point is then 4-byte aligned, as the
+  // iterators' typed references require (with label before branch, branch sat at 21 i + 17,
+  // which UBSan reported as a misaligned reference).
   modifier.setPointCloud2Fields(6,
                                 "x", 1, sensor_msgs::PointField::FLOAT32,
                                 "y", 1, sensor_msgs::PointField::FLOAT32,
                                 "z", 1, sensor_msgs::PointField::FLOAT32,
                                 "radius", 1, sensor_msgs::PointField::FLOAT32,
-                                "label", 1, sensor_msgs::PointField::UINT8,
-                                "branch", 1, sensor_msgs::PointField::INT32);
+                                "branch", 1, sensor_msgs::PointField::INT32,
+                                "label", 1, sensor_msgs::PointField::UINT8);
+  msg.point_step = 24;
   const std::size_t n = skeleton.nodes.size();
   modifier.resize(n);
   msg.height = 1;
