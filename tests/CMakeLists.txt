@@ -120,6 +120,13 @@ if(TARGET pcl_l1_skeleton_view AND TARGET pcl_l1_skeleton_synth)
       $<TARGET_FILE:pcl_l1_skeleton_view> $<TARGET_FILE:pcl_l1_skeleton_synth>
       ${CMAKE_CURRENT_BINARY_DIR}/tmp/view_screenshot)
   set_tests_properties(view_screenshot PROPERTIES LABELS view TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # Mesa's software OpenGL driver (swrast_dri.so) leaks a few blocks and is unloaded before
+  # LeakSanitizer looks, so the leak cannot be told apart from ours by a suppression (its
+  # stack names no loaded module). Leak checking alone is off here; ASan and UBSan stay on.
+  if(PCL_L1SKELETON_SANITIZE)
+    set_tests_properties(view_screenshot PROPERTIES
+      ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endif()
 
 # --- quality report: the table, the child-process measurements, the tool on one case --------
