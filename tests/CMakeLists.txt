@@ -4,12 +4,23 @@ include(GoogleTest)
 # The real scans live outside the project; tests that use them skip when the folder is absent.
 get_filename_component(PCL_L1SKELETON_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+# Test files that work on inputs of production size: label "large" (ctest -L large, or
+# -LE large to leave them out) and a timeout of their own.
+set(PCL_L1SKELETON_LARGE_TESTS robustness/test_million_points)
+set(PCL_L1SKELETON_LARGE_TEST_TIMEOUT 1200)
+
 # One executable per test file, linked with the library of its folder.
 function(pcl_l1skeleton_add_tests folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   foreach(source ${sources})
     get_filename_component(name ${source} NAME_WE)
     set(target test_${folder}_${name})
+    set(timeout 900)
+    set(large OFF)
+    if("${folder}/${name}" IN_LIST PCL_L1SKELETON_LARGE_TESTS)
+      set(large ON)
+      set(timeout ${PCL_L1SKELETON_LARGE_TEST_TIMEOUT})
+    endif()
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -19,7 +30,18 @@ function(pcl_l1skeleton_add_tests folder)
       PCL_L1SKELETON_TOOL_DIR="$<TARGET_FILE_DIR:pcl_l1skeleton>/"
       PCL_L1SKELETON_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-      PROPERTIES TIMEOUT 900 LABELS ${folder})
+      PROPERTIES TIMEOUT ${timeout} LABELS ${folder})
+    if(large)
+      # A second label cannot go through gtest_discover_tests (it splits the list into
+      # separate properties), so it is set on the discovered tests by a file that CTest
+      # reads after the one gtest_discover_tests writes; ${target}_TESTS is their list.
+      # A high cost makes a parallel ctest start them first instead of ending on them.
+      set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_large.cmake)
+      file(WRITE ${label_file} "foreach(t IN LISTS ${target}_TESTS)\n"
+        "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${folder};large\" COST 1000)\n"
+        "endforeach()\n")
+      set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
+    endif()
   endforeach()
 endfunction()
 
@@ -30,7 +52,9 @@ pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(evaluation pcl_l1skeleton_evaluation pcl_l1skeleton_io)
-pcl_l1skeleton_add_tests(robustness pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_io)
+# evaluation: runInChild, for the peak memory of a run in its own process.
+pcl_l1skeleton_add_tests(robustness pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_io
+  pcl_l1skeleton_evaluation)
 # The end-to-end test runs the tool, so building it builds the tool too.
 if(TARGET pcl_l1_skeleton_metrics AND TARGET test_evaluation_test_metrics_tool)
   add_dependencies(test_evaluation_test_metrics_tool pcl_l1_skeleton_metrics)

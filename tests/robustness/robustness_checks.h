@@ -102,11 +102,13 @@ struct Run
 };
 
 /** \brief Run compute() on a configured skeletonizer, and check the contract: a valid
- *  skeleton on true, an empty one on false, and no hang. The output starts non-empty so
- *  that a failure which forgets to clear it is caught. */
+ *  skeleton on true, an empty one on false, and no hang (no longer than seconds_allowed).
+ *  The output starts non-empty so that a failure which forgets to clear it is caught. */
 template <typename PointT>
 Run
-runChecked(pcl::L1MedialSkeleton<PointT>& skel, std::size_t input_size)
+runChecked(pcl::L1MedialSkeleton<PointT>& skel,
+           std::size_t input_size,
+           double seconds_allowed = kHangGuardSeconds)
 {
   Run run;
   run.skeleton.nodes.push_back(pcl::PointXYZ(1.0f, 2.0f, 3.0f));
@@ -116,7 +118,7 @@ runChecked(pcl::L1MedialSkeleton<PointT>& skel, std::size_t input_size)
   const auto start = std::chrono::steady_clock::now();
   run.ok = skel.compute(run.skeleton);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(run.seconds, kHangGuardSeconds) << "compute() took " << run.seconds << " s";
+  EXPECT_LT(run.seconds, seconds_allowed) << "compute() took " << run.seconds << " s";
   if (run.ok)
     expectValidSkeleton(run.skeleton, input_size);
   else
