@@ -168,4 +168,38 @@ TEST(PackedKernels, SampleSumsMatchTheReferences)
   }
 }
 
+TEST(PackedKernels, SumsScaleExactlyWithPowersOfTwo)
+{
+  // The stored floats of a cloud scaled by 2^e are those of the cloud: the sums come out
+  // scaled exactly, even where squared distances leave float's range (2^100: 1e60).
+  const Points p = offsetCloud(2000, 6);
+  PackedCloud base;
+  base.build(p, {}, 0.05);
+  std::vector<UniformGrid::Run> runs, scaled_runs;
+  for (const int e : {-40, 3, 100}) {
+    const double s = std::ldexp(1.0, e);
+    Points q;
+    for (const auto& x : p)
+      q.push_back(x * s);
+    PackedCloud scaled;
+    scaled.build(q, {}, 0.05 * s);
+    for (std::size_t i = 0; i < p.size(); i += 97) {
+      const double h = 0.3;
+      base.grid().radiusRuns(p[i], h, runs);
+      scaled.grid().radiusRuns(q[i], h * s, scaled_runs);
+      for (const auto kind : {AttractionWeight::L1Median, AttractionWeight::GaussianMean}) {
+        const auto a = pcl::l1skeleton::packedAttraction(base, runs, p[i], h, kind);
+        const auto b = pcl::l1skeleton::packedAttraction(scaled, scaled_runs, q[i], h * s, kind);
+        EXPECT_EQ(b.offset / b.total, s * (a.offset / a.total)) << e;
+      }
+      const auto a = pcl::l1skeleton::packedSampleSums(base, runs, p[i], static_cast<int>(i), h);
+      const auto b =
+          pcl::l1skeleton::packedSampleSums(scaled, scaled_runs, q[i], static_cast<int>(i), h * s);
+      EXPECT_EQ(b.neighbors, a.neighbors);
+      EXPECT_EQ(b.covariance, a.covariance * (s * s)) << e;
+      EXPECT_EQ(b.offset / b.total, s * (a.offset / a.total)) << e;
+    }
+  }
+}
+
 } // namespace

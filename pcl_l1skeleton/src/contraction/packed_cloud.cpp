@@ -3,6 +3,7 @@
  */
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
 
+#include <cmath>
 #include <limits>
 
 namespace pcl
@@ -20,7 +21,13 @@ PackedCloud::build(const Points& points, const std::vector<double>& weights, dou
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-  origin_ = (lo.array() <= hi.array()).all() ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
+  const bool any = (lo.array() <= hi.array()).all();
+  origin_ = any ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
+  const double extent = any ? (hi - lo).maxCoeff() : 0.0;
+  int exponent = 0;
+  if (extent > 0.0 && std::isfinite(extent))
+    std::frexp(extent, &exponent); // extent = m 2^exponent, m in [0.5, 1)
+  scale_ = std::ldexp(1.0, exponent);
   index_ = grid_.sortedIndices();
   const std::size_t n = index_.size();
   x_.resize(n);
@@ -29,7 +36,7 @@ PackedCloud::build(const Points& points, const std::vector<double>& weights, dou
   w_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto j = static_cast<std::size_t>(index_[k]);
-    const Eigen::Vector3d p = points[j] - origin_;
+    const Eigen::Vector3d p = (points[j] - origin_) / scale_;
     x_[k] = static_cast<float>(p.x());
     y_[k] = static_cast<float>(p.y());
     z_[k] = static_cast<float>(p.z());

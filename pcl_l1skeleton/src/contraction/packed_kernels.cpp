@@ -146,10 +146,12 @@ struct Query
   float h2; // h^2
 };
 
+// Everything in the cloud's unit (PackedCloud::scale()).
 Query
-makeQuery(const PackedCloud& c, const Eigen::Vector3d& x, double h)
+makeQuery(const PackedCloud& c, const Eigen::Vector3d& x, double h_true)
 {
-  const Eigen::Vector3d r = x - c.origin();
+  const Eigen::Vector3d r = (x - c.origin()) / c.scale();
+  const double h = h_true / c.scale();
   const float g = static_cast<float>(kMinDistanceRatio * h);
   return {{static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())},
           static_cast<float>(4.0 / (h * h)),
@@ -168,9 +170,12 @@ attractionOverRuns(const PackedCloud& c, const std::vector<UniformGrid::Run>& ru
   float sums[4];
   attractionLoop<L1>(e.x.data(), e.y.data(), e.z.data(), e.w.data(),
                      static_cast<std::ptrdiff_t>(e.x.size()), q.q, q.k, q.g2, q.h2, sums);
+  // Back to the cloud's own units (powers of two: exact): offsets scale with s, and the
+  // L1 weight theta / r with 1 / s.
+  const double s = c.scale();
   AttractionSums out;
-  out.offset = Eigen::Vector3d(sums[0], sums[1], sums[2]);
-  out.total = sums[3];
+  out.offset = Eigen::Vector3d(sums[0], sums[1], sums[2]) * (L1 ? 1.0 : s);
+  out.total = sums[3] / (L1 ? s : 1.0);
   return out;
 }
 } // namespace
@@ -200,10 +205,14 @@ packedSampleSums(const PackedCloud& samples,
   int count = 0;
   sampleLoop(e.x.data(), e.y.data(), e.z.data(), e.index.data(),
              static_cast<std::ptrdiff_t>(e.x.size()), q.q, skip, q.k, q.g2, q.h2, sums, &count);
+  // Back to the cloud's own units (powers of two: exact): d d^T scales with s^2, and the
+  // repulsion weight theta / r^2 with 1 / s^2.
+  const double s = samples.scale();
   SampleSums out;
   out.covariance << sums[0], sums[1], sums[2], sums[1], sums[3], sums[4], sums[2], sums[4], sums[5];
-  out.offset = Eigen::Vector3d(sums[6], sums[7], sums[8]);
-  out.total = sums[9];
+  out.covariance *= s * s;
+  out.offset = Eigen::Vector3d(sums[6], sums[7], sums[8]) / s;
+  out.total = sums[9] / (s * s);
   out.neighbors = count;
   return out;
 }

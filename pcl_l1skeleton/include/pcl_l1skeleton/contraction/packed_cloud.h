@@ -19,9 +19,12 @@ namespace l1skeleton
  * A query of the grid gives runs of consecutive entries (UniformGrid::radiusRuns), so the
  * sums of Eq. (4) stream through a few contiguous arrays, four or eight entries per
  * instruction, instead of gathering double-precision points one index at a time.
- * Coordinates are stored relative to the centre of the points' bounding box, so their
- * rounding is relative to the extent of the cloud (about 1e-7 of it), far below any
- * neighbourhood radius the method uses.
+ * Coordinates are stored relative to the centre of the points' bounding box and divided by
+ * scale(), the power of two nearest above the box's largest side: their rounding is
+ * relative to the extent of the cloud (about 1e-7 of it), far below any neighbourhood
+ * radius the method uses; squared distances neither overflow nor underflow in single
+ * precision whatever the units; and a cloud scaled by a power of two is stored as the same
+ * floats, so the sums scale exactly with it.
  */
 class PackedCloud
 {
@@ -78,9 +81,17 @@ public:
     return origin_;
   }
 
+  /** \brief The unit of the stored coordinates: entry = (point - origin()) / scale(). */
+  double
+  scale() const
+  {
+    return scale_;
+  }
+
 private:
   UniformGrid grid_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double scale_ = 1.0;
   std::vector<float> x_, y_, z_, w_;
   std::vector<int> index_;
 };
