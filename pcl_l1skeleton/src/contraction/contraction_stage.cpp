@@ -93,6 +93,8 @@ contractAtRadius(const Points& points,
         }
         const AttractionSums a = packedAttraction(input, cache.runs, x, h, params.attraction_weight);
         Eigen::Vector3d y = x; // nothing to contract onto: the sample waits for a larger h
+        // No count from an earlier iteration may steer the stride of the next one.
+        sample_count[static_cast<std::size_t>(m)] = 0;
         if (a.total > 0.0) {
           others.grid().radiusRuns(x, h, sample_runs);
           const SampleSums b = packedSampleSums(others, sample_runs, x, static_cast<int>(i), h);
