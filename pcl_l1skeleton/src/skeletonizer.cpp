@@ -259,7 +259,7 @@ skeletonize(const Points& q,
             "structure (too few points, or a blob or a flat sheet)";
     return false;
   }
-  const InsideTest inside(q, search);
+  const InsideTest inside(search);
   NodeScales scales;
   for (std::size_t v = 0; v < g.nodes.size(); ++v) {
     scales.radius.push_back(inside.localRadius(g.nodes[v]));

@@ -22,9 +22,9 @@ namespace l1skeleton
 class InsideTest
 {
 public:
-  /** \param[in] points input points Q
-   *  \param[in] search radius search over Q */
-  InsideTest(const Points& points, const NeighborSearch& search) : points_(points), search_(search) {}
+  /** \param[in] search radius and k-nearest search over the input points Q; it must
+   *  outlive the test */
+  explicit InsideTest(const NeighborSearch& search) : search_(search) {}
 
   /** \brief Local radius of the shape at a skeleton position: the distance to its k-th
    *  nearest input point (k = 24), which for a centred node is about the tube radius. */
@@ -39,7 +39,6 @@ private:
   std::size_t
   countWithin(const Eigen::Vector3d& x, double radius) const;
 
-  const Points& points_;
   const NeighborSearch& search_;
 };
 
