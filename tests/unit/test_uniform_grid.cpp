@@ -283,4 +283,45 @@ TEST(UniformGrid, RebuildForgetsThePreviousPoints)
   expectKnnMatches(grid, sparse, {{250, 250, 0}}, {1, 2, 4}, rng);
 }
 
+TEST(UniformGrid, RunsOnlyGivesTheSameRunsAndKeepsNoPoints)
+{
+  // Dense and hashed layouts, with a NaN point: the runs-only index has the cells, runs and
+  // sorted indices of a full build, the bounding box of the finite points, and no points.
+  Points dense = unit::boxCloud(500, -1.0, 2.0, 51);
+  dense[7] = Eigen::Vector3d(kNaN, 0.0, 0.0);
+  const Points sparse = {{0, 0, 0}, {900, 0, 0}, {0, 900, 0}, {3, 4, 5}, {0, 0, 900}};
+  Random rng(52);
+  for (const Points* points : {static_cast<const Points*>(&dense), &sparse}) {
+    UniformGrid full, runs_only;
+    full.build(*points, 0.25);
+    {
+      const Points temporary = *points; // gone before the queries: nothing may refer to it
+      runs_only.buildRunsOnly(temporary, 0.25);
+    }
+    EXPECT_EQ(runs_only.sortedIndices(), full.sortedIndices());
+    EXPECT_EQ(runs_only.size(), 0u);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& p : *points)
+      if (p.allFinite()) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    EXPECT_EQ(runs_only.boundsMin(), lo);
+    EXPECT_EQ(runs_only.boundsMax(), hi);
+    std::vector<UniformGrid::Run> a, b;
+    std::vector<int> indices;
+    std::vector<double> d2;
+    for (const auto& q : queriesAround(*points, -1.0, 2.0, 30, rng))
+      for (const double r : {0.1, 0.6, 5.0}) {
+        full.radiusRuns(q, r, a);
+        runs_only.radiusRuns(q, r, b);
+        ASSERT_EQ(a, b) << "query (" << q.transpose() << ") radius " << r;
+        runs_only.radiusSearch(q, r, indices, d2);
+        EXPECT_TRUE(indices.empty());
+        runs_only.nearestKSearch(q, 3, indices, d2);
+        EXPECT_TRUE(indices.empty());
+      }
+  }
+}
+
 } // namespace

@@ -34,7 +34,7 @@ UniformGrid::build(const Points& points, double cell_size)
 {
   owned_ = points;
   pts_ = &owned_;
-  index(cell_size);
+  index(cell_size, true);
 }
 
 void
@@ -42,11 +42,20 @@ UniformGrid::buildView(const Points& points, double cell_size)
 {
   owned_.clear();
   pts_ = &points;
-  index(cell_size);
+  index(cell_size, true);
 }
 
 void
-UniformGrid::index(double cell_size)
+UniformGrid::buildRunsOnly(const Points& points, double cell_size)
+{
+  owned_.clear();
+  pts_ = &points;
+  index(cell_size, false);
+  pts_ = nullptr; // the caller's points may go away; queries by position need none
+}
+
+void
+UniformGrid::index(double cell_size, bool keep_coordinates)
 {
   const Points& pts = *pts_;
   cell_ = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
@@ -66,6 +75,8 @@ UniformGrid::index(double cell_size)
     hi = hi.cwiseMax(p);
     ++finite;
   }
+  lo_ = lo;
+  hi_ = hi;
   if (finite == 0) {
     dims_[0] = dims_[1] = dims_[2] = 0;
     return;
@@ -111,7 +122,8 @@ UniformGrid::index(double cell_size)
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (key_of[i] >= 0)
         sorted_[fill[static_cast<std::size_t>(key_of[i])]++] = static_cast<int>(i);
-    gatherSortedPoints();
+    if (keep_coordinates)
+      gatherSortedPoints();
     return;
   }
 
@@ -131,7 +143,8 @@ UniformGrid::index(double cell_size)
     }
   }
   key_start_.push_back(static_cast<std::uint32_t>(sorted_.size()));
-  gatherSortedPoints();
+  if (keep_coordinates)
+    gatherSortedPoints();
 }
 
 void
@@ -260,7 +273,8 @@ UniformGrid::radiusSearch(const Eigen::Vector3d& query,
 {
   indices.clear();
   sqr_distances.clear();
-  visitCells(query, radius, indices, sqr_distances);
+  if (pts_)
+    visitCells(query, radius, indices, sqr_distances);
 }
 
 void

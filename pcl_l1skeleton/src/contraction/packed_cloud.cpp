@@ -4,7 +4,6 @@
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
 
 #include <cmath>
-#include <limits>
 
 namespace pcl
 {
@@ -13,14 +12,9 @@ namespace l1skeleton
 void
 PackedCloud::build(const Points& points, const std::vector<double>& weights, double cell_size)
 {
-  grid_.build(points, cell_size);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
-  Eigen::Vector3d hi = -lo;
-  for (const auto& p : points)
-    if (p.allFinite()) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
+  grid_.buildRunsOnly(points, cell_size);
+  const Eigen::Vector3d& lo = grid_.boundsMin();
+  const Eigen::Vector3d& hi = grid_.boundsMax();
   const bool any = (lo.array() <= hi.array()).all();
   origin_ = any ? Eigen::Vector3d(0.5 * (lo + hi)) : Eigen::Vector3d::Zero();
   const double extent = any ? (hi - lo).maxCoeff() : 0.0;

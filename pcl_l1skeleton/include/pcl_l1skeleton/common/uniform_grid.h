@@ -36,6 +36,26 @@ public:
   void
   buildView(const Points& points, double cell_size);
 
+  /** \brief Index points for radiusRuns() and sortedIndices() only, for callers that keep
+   *  their own copy of the points in cell order (PackedCloud): neither the points nor their
+   *  coordinates are kept, so radiusSearch() and nearestKSearch() find nothing and size()
+   *  is 0. Saves the 24 bytes per point of the sorted coordinates. */
+  void
+  buildRunsOnly(const Points& points, double cell_size);
+
+  /** \brief Corners of the bounding box of the finite points given to the last build
+   *  (lower corner above the upper one when there was none). */
+  const Eigen::Vector3d&
+  boundsMin() const
+  {
+    return lo_;
+  }
+  const Eigen::Vector3d&
+  boundsMax() const
+  {
+    return hi_;
+  }
+
   void
   radiusSearch(const Eigen::Vector3d& query,
                double radius,
@@ -104,7 +124,7 @@ private:
              std::vector<double>& sqr_distances) const;
 
   void
-  index(double cell_size);
+  index(double cell_size, bool keep_coordinates);
 
   void
   gatherSortedPoints();
@@ -113,6 +133,7 @@ private:
   const Points* pts_ = nullptr;  // the points indexed: owned_ or the caller's
   double cell_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo_ = Eigen::Vector3d::Ones(), hi_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {0, 0, 0};
   bool hashed_ = false;
   // Dense layout: cell_start_[c] .. cell_start_[c+1] index into sorted_.

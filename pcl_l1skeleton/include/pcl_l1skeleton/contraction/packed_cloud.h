@@ -30,7 +30,7 @@ class PackedCloud
 {
 public:
   /** \brief Index points (non-finite ones are left out) in cells of the given size.
-   *  \param[in] points the points (copied)
+   *  \param[in] points the points (read, not kept: the grid keeps only cells and indices)
    *  \param[in] weights per point weight, or empty for weight 1
    *  \param[in] cell_size the grid cell (> 0) */
   void
