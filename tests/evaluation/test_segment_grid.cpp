@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -145,4 +146,71 @@ TEST(SegmentGrid, MatchesBruteForce)
       }
     }
   }
+}
+
+// within(): exactly the segments a brute-force scan finds within the radius (each once,
+// by increasing index), over the same kinds of sets, with radii from 0 to beyond the box.
+TEST(SegmentGrid, WithinMatchesBruteForce)
+{
+  std::mt19937_64 rng(8);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const int num_segments : {1, 17, 300, 2000}) {
+    for (int layout = 0; layout < 3; ++layout) {
+      std::vector<Eigen::Vector3d> starts, ends;
+      for (int i = 0; i < num_segments; ++i) {
+        const Eigen::Vector3d a = randomPoint(rng, 10.0);
+        const Eigen::Vector3d b = layout == 0   ? Eigen::Vector3d(a + randomPoint(rng, 0.3))
+                                  : layout == 1 ? randomPoint(rng, 10.0)
+                                                : (i % 3 == 0 ? a : Eigen::Vector3d(a + randomPoint(rng, 1.0)));
+        starts.push_back(a);
+        ends.push_back(i % 97 == 5 ? Eigen::Vector3d(nan, 0, 0) : b); // never returned
+      }
+      SegmentGrid grid;
+      grid.build(starts, ends);
+      std::vector<SegmentGrid::Hit> hits;
+      for (int q = 0; q < 100; ++q) {
+        const Eigen::Vector3d p = q % 17 == 0 ? starts[static_cast<std::size_t>(q) % starts.size()]
+                                              : randomPoint(rng, 14.0);
+        const double radius = q % 11 == 0 ? 0.0 : q % 13 == 0 ? 50.0 : 0.2 + 2.0 * std::abs(uniform(rng));
+        grid.within(p, radius, hits);
+        std::vector<int> expected;
+        for (std::size_t i = 0; i < starts.size(); ++i)
+          if (starts[i].allFinite() && ends[i].allFinite() &&
+              referenceDistance(p, starts[i], ends[i]) <= radius * (1.0 + 1e-12))
+            expected.push_back(static_cast<int>(i));
+        std::vector<int> found;
+        for (const SegmentGrid::Hit& hit : hits) {
+          found.push_back(hit.segment);
+          const Eigen::Vector3d& a = starts[static_cast<std::size_t>(hit.segment)];
+          const Eigen::Vector3d& b = ends[static_cast<std::size_t>(hit.segment)];
+          EXPECT_NEAR((a + hit.t * (b - a) - p).squaredNorm(), hit.sqr_distance, 1e-9);
+        }
+        // Borderline distances (within rounding of the radius) may go either way.
+        std::vector<int> strict;
+        for (const int i : expected)
+          if (referenceDistance(p, starts[static_cast<std::size_t>(i)], ends[static_cast<std::size_t>(i)]) <=
+              radius * (1.0 - 1e-12))
+            strict.push_back(i);
+        EXPECT_TRUE(std::is_sorted(found.begin(), found.end()));
+        EXPECT_TRUE(std::adjacent_find(found.begin(), found.end()) == found.end());
+        EXPECT_TRUE(std::includes(expected.begin(), expected.end(), found.begin(), found.end()))
+            << "segments " << num_segments << " layout " << layout << " query " << q;
+        EXPECT_TRUE(std::includes(found.begin(), found.end(), strict.begin(), strict.end()))
+            << "segments " << num_segments << " layout " << layout << " query " << q;
+      }
+    }
+  }
+  // Nothing for a query or radius that is not finite, or a query far outside.
+  SegmentGrid grid;
+  grid.build({Eigen::Vector3d::Zero()}, {Eigen::Vector3d(1, 0, 0)});
+  std::vector<SegmentGrid::Hit> hits;
+  grid.within(Eigen::Vector3d(nan, 0, 0), 1.0, hits);
+  EXPECT_TRUE(hits.empty());
+  grid.within(Eigen::Vector3d::Zero(), std::numeric_limits<double>::infinity(), hits);
+  EXPECT_TRUE(hits.empty());
+  grid.within(Eigen::Vector3d(1e30, 0, 0), 5.0, hits);
+  EXPECT_TRUE(hits.empty());
+  grid.within(Eigen::Vector3d(0.5, 0.5, 0), 0.5, hits);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_DOUBLE_EQ(hits[0].t, 0.5);
 }

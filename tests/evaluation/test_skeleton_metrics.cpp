@@ -170,6 +170,30 @@ TEST(SkeletonMetrics, RadiusInterpolatedAlongTruthEdges)
   EXPECT_NEAR(m.centring_median, 1.0, 2.0 / (1.0 + 0.2 * (5.0 - spacing)) - 1.0);
 }
 
+TEST(SkeletonMetrics, ThinTubeInsideAThickOneTakesTheThickRadius)
+{
+  // A trunk of radius 1 along z, and a branch of radius 0.2 along x from the trunk's axis at
+  // z = 5. The skeleton follows the trunk, and joins the branch's axis only where the
+  // branch leaves the trunk (x = 1), by a diagonal from (0, 0, 5.9): inside the trunk, the
+  // branch's axis is not the shape's medial axis.
+  const CurveSkeleton thin_branch = graph({{0, 0, 5}, {5, 0, 5}}, {{0, 1}}, {0.2f, 0.2f});
+  const CurveSkeleton truth = graph({{0, 0, 0}, {0, 0, 10}, {0, 0, 5}, {5, 0, 5}},
+                                    {{0, 1}, {2, 3}}, {1.0f, 1.0f, 0.2f, 0.2f});
+  const CurveSkeleton skeleton =
+      graph({{0, 0, 0}, {0, 0, 5.9}, {0, 0, 10}, {1, 0, 5}, {5, 0, 5}},
+            {{0, 1}, {1, 2}, {1, 3}, {3, 4}});
+  // Branch points (x, 0, 5) with x <= 1 lie in the trunk, x from the trunk's axis: within
+  // the trunk's radius. Every skeleton point lies in the trunk or on the branch's axis.
+  const SkeletonMetrics m = evaluate(skeleton, truth, MetricsOptions());
+  EXPECT_DOUBLE_EQ(m.coverage, 1.0);
+  EXPECT_DOUBLE_EQ(m.precision, 1.0);
+  // Against the branch alone its radius is 0.2 everywhere: (0.5, 0, 5) is 0.5 from the
+  // skeleton's trunk and 0.9 * 0.5 / sqrt(1.81) = 0.33 from the diagonal, so uncovered;
+  // uncovered for x from 0.2 to 1 - 0.2 sqrt(1.81) / 0.9 = 0.70.
+  const SkeletonMetrics alone = evaluate(skeleton, thin_branch, MetricsOptions());
+  EXPECT_NEAR(alone.coverage, 1.0 - (0.70 - 0.2) / 5.0, 2.0 * 0.05 / 5.0);
+}
+
 TEST(SkeletonMetrics, SquareMissingOneEdge)
 {
   const CurveSkeleton truth = square({{0, 1}, {1, 2}, {2, 3}, {3, 0}}, {1, 1, 1, 1});
@@ -384,6 +408,24 @@ truthRadius(const CurveSkeleton& truth, int edge, double t)
          t * truth.node_radius[static_cast<std::size_t>(v[1])];
 }
 
+/** The local radius at p, by scanning every truth edge: the radius at the closest point
+ *  of edge `nearest` (parameter t), or the largest radius of the tubes, scaled by scale,
+ *  that contain p. */
+double
+localRadius(const CurveSkeleton& truth, const Vec& p, int nearest, double t, double scale)
+{
+  double radius = truthRadius(truth, nearest, t);
+  for (std::size_t e = 0; e < truth.edges.size(); ++e) {
+    const Vec a = node(truth, truth.edges[e].vertices[0]);
+    const Vec b = node(truth, truth.edges[e].vertices[1]);
+    const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    const double r = truthRadius(truth, static_cast<int>(e), u);
+    if ((a + u * (b - a) - p).norm() <= scale * r)
+      radius = std::max(radius, r);
+  }
+  return radius;
+}
+
 /** Midpoint samples of pieces at most spacing long: (point, weight, edge, t). */
 struct Sample
 {
@@ -468,7 +510,9 @@ TEST(SkeletonMetrics, MatchesBruteForceOnRandomGraphs)
     double covered = 0.0, truth_length = 0.0;
     for (const Sample& s : samples(truth, spacing)) {
       int edge = -1;
-      const double tolerance = options.tolerance_factor * truthRadius(truth, s.edge, s.t);
+      const double tolerance =
+          options.tolerance_factor *
+          localRadius(truth, s.p, s.edge, s.t, options.tolerance_factor);
       truth_length += s.weight;
       if (closest(skeleton, s.p, edge).first <= tolerance)
         covered += s.weight;
@@ -478,9 +522,11 @@ TEST(SkeletonMetrics, MatchesBruteForceOnRandomGraphs)
     for (const Sample& s : samples(skeleton, spacing)) {
       int edge = -1;
       const auto [distance, t] = closest(truth, s.p, edge);
-      const double radius = truthRadius(truth, edge, t);
+      const double radius = localRadius(truth, s.p, edge, t, 1.0);
+      const double tolerance_radius =
+          localRadius(truth, s.p, edge, t, options.tolerance_factor);
       skeleton_length += s.weight;
-      if (distance <= options.tolerance_factor * radius)
+      if (distance <= options.tolerance_factor * tolerance_radius)
         precise += s.weight;
       centring.emplace_back(distance / radius, s.weight);
     }

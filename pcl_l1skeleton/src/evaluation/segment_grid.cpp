@@ -190,6 +190,39 @@ SegmentGrid::nearest(const Eigen::Vector3d& query) const
   return best;
 }
 
+void
+SegmentGrid::within(const Eigen::Vector3d& query, double radius, std::vector<Hit>& hits) const
+{
+  hits.clear();
+  if (cell_start_.empty() || !query.allFinite() || !(radius >= 0.0) || !std::isfinite(radius))
+    return;
+  std::int64_t first[3], last[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    first[axis] = std::max<std::int64_t>(0, cellCoordinate(query[axis] - radius, axis));
+    last[axis] = std::min(dims_[axis] - 1, cellCoordinate(query[axis] + radius, axis));
+    if (first[axis] > last[axis])
+      return; // the ball misses the grid
+  }
+  const double r2 = radius * radius;
+  for (std::int64_t x = first[0]; x <= last[0]; ++x)
+    for (std::int64_t y = first[1]; y <= last[1]; ++y)
+      for (std::int64_t z = first[2]; z <= last[2]; ++z) {
+        const std::size_t c = static_cast<std::size_t>((x * dims_[1] + y) * dims_[2] + z);
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const int s = cell_segments_[k];
+          double t = 0.0;
+          const double d = pointSegmentSqrDistance(query, starts_[s], ends_[s], t);
+          if (d <= r2)
+            hits.push_back(Hit{s, t, d});
+        }
+      }
+  // A segment lies in every cell it passes through: keep it once.
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.segment < b.segment; });
+  hits.erase(std::unique(hits.begin(), hits.end(),
+                         [](const Hit& a, const Hit& b) { return a.segment == b.segment; }),
+             hits.end());
+}
+
 } // namespace evaluation
 } // namespace l1skeleton
 } // namespace pcl

@@ -265,10 +265,29 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
 
   SegmentGrid truth_grid;
   truth_grid.build(truth_segments.starts, truth_segments.ends);
-  // The truth radius at the truth point closest to p.
+  double max_truth_radius = 0.0;
+  for (const double r : truth_radii)
+    max_truth_radius = std::max(max_truth_radius, r);
+  // The local radius of the shape at p: the radius at the truth point closest to p, or,
+  // where p lies in several tubes (joints), that of the thickest one, with each tube's
+  // radius scaled by `scale` for the containment test. Inside a thick tube the shape is
+  // that thick, and its medial axis leaves the axis of a thinner tube that enters it (an
+  // arm in a torso): the tolerance there is the thick tube's.
+  std::vector<SegmentGrid::Hit> hits;
+  const auto local_radius = [&](const Eigen::Vector3d& p, const SegmentGrid::Hit& nearest,
+                                double scale) {
+    double radius =
+        nearest.segment < 0 ? 0.0 : truth_segments.radiusAt(nearest.segment, nearest.t);
+    truth_grid.within(p, scale * max_truth_radius, hits);
+    for (const SegmentGrid::Hit& hit : hits) {
+      const double r = truth_segments.radiusAt(hit.segment, hit.t);
+      if (hit.sqr_distance <= scale * scale * r * r)
+        radius = std::max(radius, r);
+    }
+    return radius;
+  };
   const auto truth_radius_near = [&](const Eigen::Vector3d& p, int) {
-    const SegmentGrid::Hit hit = truth_grid.nearest(p);
-    return hit.segment < 0 ? 0.0 : truth_segments.radiusAt(hit.segment, hit.t);
+    return local_radius(p, truth_grid.nearest(p), 1.0);
   };
   const GraphCounts counts = graphCounts(skeleton, skeleton_edges, truth_radius_near);
   const GraphCounts truth_counts = graphCounts(
@@ -307,7 +326,8 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
   double covered = 0.0;
   forEachSample(truth_segments, spacing,
                 [&](int segment, double t, const Eigen::Vector3d& p, double weight) {
-                  const double tolerance = factor * truth_segments.radiusAt(segment, t);
+                  const SegmentGrid::Hit self{segment, t, 0.0};
+                  const double tolerance = factor * local_radius(p, self, factor);
                   const SegmentGrid::Hit hit = skeleton_grid.nearest(p);
                   if (hit.segment >= 0 && hit.sqr_distance <= tolerance * tolerance)
                     covered += weight;
@@ -322,8 +342,8 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
                     centring.emplace_back(std::numeric_limits<double>::infinity(), weight);
                     return;
                   }
-                  const double radius = truth_segments.radiusAt(hit.segment, hit.t);
-                  const double tolerance = factor * radius;
+                  const double radius = local_radius(p, hit, 1.0);
+                  const double tolerance = factor * local_radius(p, hit, factor);
                   if (hit.sqr_distance <= tolerance * tolerance)
                     precise += weight;
                   const double distance = std::sqrt(hit.sqr_distance);

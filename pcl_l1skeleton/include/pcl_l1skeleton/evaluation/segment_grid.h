@@ -60,6 +60,11 @@ public:
   Hit
   nearest(const Eigen::Vector3d& query) const;
 
+  /** \brief Every segment with a point within radius of query (each once, by increasing
+   *  index), with its closest point; empty for a query or radius that is not finite. */
+  void
+  within(const Eigen::Vector3d& query, double radius, std::vector<Hit>& hits) const;
+
   /** \brief Number of segments given to build(). */
   std::size_t
   size() const

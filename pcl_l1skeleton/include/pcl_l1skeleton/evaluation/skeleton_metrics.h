@@ -18,8 +18,9 @@ namespace evaluation
 struct MetricsOptions
 {
   /** \brief A point is within tolerance of the truth when its distance to the true
-   *  centerline is at most tolerance_factor times the local tube radius of the truth
-   *  (finite, >= 0). */
+   *  centerline is at most tolerance_factor times the local radius of the truth (finite,
+   *  >= 0): the tube radius at the closest truth point, or where the point lies in several
+   *  tubes scaled by tolerance_factor (at joints), the largest of their radii. */
   double tolerance_factor = 1.0;
   /** \brief Edges of both graphs are sampled every sample_spacing_ratio times the median
    *  truth node radius (the upper middle value for an even count) (finite, > 0); never
@@ -39,13 +40,14 @@ struct MetricsOptions
 struct SkeletonMetrics
 {
   /** \brief Fraction of the true centerline length within tolerance of the skeleton
-   *  (tolerance from the truth radius there); 0 without skeleton or truth length. */
+   *  (tolerance from the local radius there); 0 without skeleton or truth length. */
   double coverage = 0.0;
   /** \brief Fraction of the skeleton length within tolerance of the truth (tolerance from
-   *  the truth radius at the closest truth point); 0 without skeleton or truth length. */
+   *  the local radius there): with tolerance_factor 1, the part inside the union of the
+   *  tubes; 0 without skeleton or truth length. */
   double precision = 0.0;
   /** \brief Length-weighted median and 95th percentile, over the skeleton, of the distance
-   *  to the true centerline divided by the truth radius at the closest truth point. */
+   *  to the true centerline divided by the local radius (tolerance_factor 1). */
   double centring_median = std::numeric_limits<double>::quiet_NaN();
   double centring_p95 = std::numeric_limits<double>::quiet_NaN();
   /** \brief Skeleton graph: connected components (isolated nodes included), independent
@@ -81,9 +83,12 @@ validOptions(const MetricsOptions& options, std::string* why);
  * Distances are exact point-to-segment distances from edge samples to the other graph's
  * edges. The truth radius along a truth edge is interpolated linearly between its nodes'
  * node_radius (taken as 0 when node_radius does not have one value per node, or for a
- * value that is negative or not finite): a truth without radii has tolerance 0. Junctions
- * closer to each other than the truth radius at either of them (at the closest truth point
- * for a skeleton junction, the node's own radius for a truth junction) are merged, by
+ * value that is negative or not finite): a truth without radii has tolerance 0. Where tubes
+ * overlap, the local radius is that of the thickest tube containing the point: the shape
+ * is that thick there, and its medial axis does not follow the axis of a thin tube inside
+ * a thick one (an arm's axis inside the torso), so neither does the tolerance. Junctions
+ * closer to each other than the truth radius at either of them (the local radius for a
+ * skeleton junction, the node's own radius for a truth junction) are merged, by
  * union-find so that chains merge too, and a merged group counts once.
  * \param[in] skeleton the skeleton to judge (may be empty)
  * \param[in] truth the true centerline, node_radius holding the tube radius
