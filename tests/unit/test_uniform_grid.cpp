@@ -264,6 +264,22 @@ TEST(UniformGrid, BuildCopiesAndBuildViewReferences)
   expectKnnMatches(copy, original, queries, {1, 8}, rng);
 }
 
+TEST(UniformGrid, ViewWithoutSortedCopyMatchesBruteForce)
+{
+  // Dense and hashed layouts, NaN included: the same answers reading through the index.
+  Points dense = unit::boxCloud(600, 0.0, 1.0, 61);
+  dense[11] = Eigen::Vector3d(0.0, kNaN, 0.0);
+  const Points sparse = {{0, 0, 0}, {700, 0, 0}, {0, 700, 0}, {1, 2, 3}, {0, 0, 700}};
+  Random rng(62);
+  UniformGrid grid;
+  grid.buildView(dense, 0.08, false);
+  expectRadiusMatches(grid, dense, queriesAround(dense, 0.0, 1.0, 30, rng), {0.0, 0.05, 0.3, 2.0});
+  expectKnnMatches(grid, dense, queriesAround(dense, 0.0, 1.0, 15, rng), {1, 7, 50}, rng);
+  grid.buildView(sparse, 0.5, false);
+  expectRadiusMatches(grid, sparse, {{0, 0, 0}, {3, 3, 3}, {700, 1, 0}}, {1.0, 5.0, 1000.0});
+  expectKnnMatches(grid, sparse, {{350, 350, 0}}, {1, 3, 5}, rng);
+}
+
 TEST(UniformGrid, RebuildForgetsThePreviousPoints)
 {
   // Hashed first, then dense with other points, then hashed again: nothing stale remains.

@@ -38,11 +38,11 @@ UniformGrid::build(const Points& points, double cell_size)
 }
 
 void
-UniformGrid::buildView(const Points& points, double cell_size)
+UniformGrid::buildView(const Points& points, double cell_size, bool sorted_copy)
 {
   owned_.clear();
   pts_ = &points;
-  index(cell_size, true);
+  index(cell_size, sorted_copy);
 }
 
 void
@@ -242,6 +242,19 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
                         std::vector<double>& sqr_distances) const
 {
   const double r2 = radius * radius;
+  if (sorted_points_.size() != sorted_.size()) { // no sorted copy: through the index
+    const Points& pts = *pts_;
+    forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t s = begin; s < end; ++s) {
+        const double d2 = (pts[static_cast<std::size_t>(sorted_[s])] - query).squaredNorm();
+        if (d2 <= r2) {
+          indices.push_back(sorted_[s]);
+          sqr_distances.push_back(d2);
+        }
+      }
+    });
+    return;
+  }
   forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t s = begin; s < end; ++s) {
       const double d2 = (sorted_points_[s] - query).squaredNorm();

@@ -32,9 +32,12 @@ public:
   build(const Points& points, double cell_size);
 
   /** \brief Build the grid over points without copying them: points must outlive the grid
-   *  and stay unchanged while it is used. */
+   *  and stay unchanged while it is used.
+   *  \param[in] sorted_copy also keep the coordinates in cell order (24 bytes per point),
+   *  so that queries stream through memory; without it they read the points through the
+   *  index, slower per point, for grids that answer few queries */
   void
-  buildView(const Points& points, double cell_size);
+  buildView(const Points& points, double cell_size, bool sorted_copy = true);
 
   /** \brief Index points for radiusRuns() and sortedIndices() only, for callers that keep
    *  their own copy of the points in cell order (PackedCloud): neither the points nor their
