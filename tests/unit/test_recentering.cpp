@@ -398,4 +398,54 @@ TEST(Recentering, ResultsAreDeterministic)
   }
 }
 
+TEST(Recentering, ThinSectionKeepsAnOrderIndependentSubset)
+{
+  std::vector<int> indices;
+  for (int i = 0; i < 5000; ++i)
+    indices.push_back((i * 7919) % 5000); // every index once, scrambled
+  std::vector<int> shuffled = indices;
+  std::reverse(shuffled.begin(), shuffled.end());
+  pcl::l1skeleton::thinSection(indices, 256);
+  pcl::l1skeleton::thinSection(shuffled, 256);
+  ASSERT_EQ(indices.size(), 256u);
+  EXPECT_EQ(indices, shuffled);
+  EXPECT_TRUE(std::is_sorted(indices.begin(), indices.end()));
+  EXPECT_TRUE(std::adjacent_find(indices.begin(), indices.end()) == indices.end());
+  // Spread over the whole range, as a random draw: each tenth of it holds 10% +- 5%.
+  for (int tenth = 0; tenth < 10; ++tenth) {
+    const auto count = std::count_if(indices.begin(), indices.end(), [&](int i) {
+      return i / 500 == tenth;
+    });
+    EXPECT_NEAR(static_cast<double>(count), 25.6, 12.8) << "tenth " << tenth;
+  }
+  // At most max_points: only sorted.
+  std::vector<int> few = {9, 3, 7};
+  pcl::l1skeleton::thinSection(few, 3);
+  EXPECT_EQ(few, (std::vector<int>{3, 7, 9}));
+}
+
+TEST(Recentering, ADenseSectionIsThinnedWithoutLosingTheCentre)
+{
+  // 60,000 points on a half-seen noisy tube: about 7,500 in the section at h = r. The
+  // default fit uses 256 of them; the centre agrees with the fit to all of them.
+  const double r = 0.5;
+  const Tube tube(Eigen::Vector3d(0.2, 0.1, -0.3), Eigen::Vector3d(0.0, 1.0, 0.3), r, r);
+  const Points cloud = sampleTube(tube, 2.0 * r, -0.6 * kPi, 0.6 * kPi, 60000, 0.01 * r, 5);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.5 * r * tube.e1;
+  ASSERT_GT(crossSection(cloud, x, tube.axis, r, RecenteringOptions()).size(), 5000u);
+  RecenteringOptions all;
+  all.max_points = 1 << 30;
+  const RecenteredNode thinned = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  const RecenteredNode full = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search, all);
+  ASSERT_TRUE(thinned.moved);
+  ASSERT_TRUE(full.moved);
+  EXPECT_LT(tube.axisDistance(thinned.position), 0.02 * r);
+  EXPECT_LT((thinned.position - full.position).norm(), 0.02 * r);
+  EXPECT_NEAR(thinned.radius, full.radius, 0.02 * r);
+  RecenteringOptions bad;
+  bad.max_points = bad.min_points - 1;
+  EXPECT_FALSE(bad.validate().empty());
+}
+
 } // namespace

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <sstream>
 
 namespace pcl
@@ -57,7 +58,34 @@ circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& cen
   return std::sqrt(sum / static_cast<double>(points.size()));
 }
 
+/** A fixed pseudo-random rank of a point index (splitmix64's finaliser). */
+std::uint64_t
+indexRank(int index)
+{
+  std::uint64_t z = static_cast<std::uint64_t>(static_cast<std::uint32_t>(index)) + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
 } // namespace
+
+void
+thinSection(std::vector<int>& indices, std::size_t max_points)
+{
+  if (indices.size() > max_points) {
+    // The max_points lowest ranks (ties by index): a subset that depends only on the
+    // indices present, not on their order, and is spread over the section as evenly as
+    // a random draw.
+    const auto lower = [](int a, int b) {
+      const std::uint64_t ra = indexRank(a), rb = indexRank(b);
+      return ra != rb ? ra < rb : a < b;
+    };
+    std::nth_element(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(max_points),
+                     indices.end(), lower);
+    indices.resize(max_points);
+  }
+  std::sort(indices.begin(), indices.end());
+}
 
 std::string
 RecenteringOptions::validate() const
@@ -77,6 +105,8 @@ RecenteringOptions::validate() const
     message << "max_rms_ratio is " << max_rms_ratio << ", must be >= 0";
   else if (max_iterations < 1)
     message << "max_iterations is " << max_iterations << ", must be >= 1";
+  else if (max_points < min_points)
+    message << "max_points is " << max_points << ", must be >= min_points (" << min_points << ")";
   return message.str();
 }
 
@@ -112,18 +142,28 @@ recenterNode(const Eigen::Vector3d& x,
   std::vector<int> indices;
   std::vector<double> sqr_distances;
   search.radiusSearch(x, options.search_ratio * local_scale, indices, sqr_distances);
-  std::sort(indices.begin(), indices.end());
   const double slab = options.slab_ratio * local_scale;
-  std::vector<Eigen::Vector2d> section;
-  section.reserve(indices.size());
+  std::vector<int> in_slab;
   for (const int index : indices) {
     if (index < 0 || static_cast<std::size_t>(index) >= cloud.size())
       continue;
     const Eigen::Vector3d d = cloud[static_cast<std::size_t>(index)] - x;
-    if (!d.allFinite() || !(std::abs(d.dot(t)) < slab))
-      continue;
-    section.emplace_back(d.dot(u), d.dot(v));
+    if (d.allFinite() && std::abs(d.dot(t)) < slab)
+      in_slab.push_back(index);
   }
+  // The fits see a bounded subset; the fallback thickness below sees every point.
+  std::vector<int> fitted = in_slab;
+  thinSection(fitted, static_cast<std::size_t>(options.max_points));
+  const auto project = [&](const std::vector<int>& which) {
+    std::vector<Eigen::Vector2d> projected;
+    projected.reserve(which.size());
+    for (const int index : which) {
+      const Eigen::Vector3d d = cloud[static_cast<std::size_t>(index)] - x;
+      projected.emplace_back(d.dot(u), d.dot(v));
+    }
+    return projected;
+  };
+  const std::vector<Eigen::Vector2d> section = project(fitted);
 
   const double max_shift = options.max_shift_ratio * local_scale;
   const bool enough = section.size() >= static_cast<std::size_t>(options.min_points);
@@ -156,9 +196,10 @@ recenterNode(const Eigen::Vector3d& x,
     }
   }
 
-  std::vector<double> distances(section.size());
-  for (std::size_t i = 0; i < section.size(); ++i)
-    distances[i] = section[i].norm();
+  const std::vector<Eigen::Vector2d> whole = project(in_slab);
+  std::vector<double> distances(whole.size());
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    distances[i] = whole[i].norm();
   node.radius = median(distances);
   return node;
 }

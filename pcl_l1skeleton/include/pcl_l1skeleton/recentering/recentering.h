@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace pcl
 {
@@ -39,12 +41,25 @@ struct RecenteringOptions
   double max_rms_ratio = 0.15;
   /** \brief Cap on the Gauss-Newton steps of each fit (100). */
   int max_iterations = 100;
+  /** \brief Most projected points a fit uses (256, >= min_points): a denser section is
+   *  thinned to a fixed pseudo-random subset (chosen by point index, so independent of
+   *  the search order). Five unknowns are fitted far below this count's noise level, and
+   *  the cost of a node stays bounded however dense the scan. */
+  int max_points = 256;
 
   /** \brief Check every option. Returns an empty string when all are valid, else a message
    *  naming the first bad option and its allowed range. */
   std::string
   validate() const;
 };
+
+/** \brief Sort point indices, and keep only max_points of them when there are more: those
+ *  of lowest fixed pseudo-random rank, so the subset depends on which indices are present
+ *  but not on their order.
+ *  \param[in,out] indices the points of a cross-section; sorted on return
+ *  \param[in] max_points the most to keep */
+void
+thinSection(std::vector<int>& indices, std::size_t max_points);
 
 /** \brief A re-centered skeleton node. */
 struct RecenteredNode
