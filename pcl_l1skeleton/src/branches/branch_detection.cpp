@@ -4,6 +4,7 @@
 #include <pcl_l1skeleton/branches/branch_candidates.h>
 #include <pcl_l1skeleton/branches/branch_growth.h>
 #include <pcl_l1skeleton/branches/branch_tracing.h>
+#include <pcl_l1skeleton/common/parallel.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
 
@@ -35,17 +36,27 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   grid.build(s.positionsWhere([&](std::size_t i) { return s.isMoving(i); }), h);
 
   // Section 4.2: sigma of the non-branch samples, among themselves.
+  // Each sample's PCA is independent of the others': threads change nothing. Late stages
+  // have thousands of contracted samples within h, so this loop is worth the threads.
   std::vector<double> sigma(s.size(), 1.0 / 3.0);
   std::vector<Eigen::Vector3d> direction(s.size(), Eigen::Vector3d::UnitX());
-  std::vector<int> idx;
-  std::vector<double> d2;
-  for (const int i : members) {
-    const auto ui = static_cast<std::size_t>(i);
-    grid.radiusSearch(s.x[ui], h, idx, d2);
-    idx.erase(std::remove(idx.begin(), idx.end(), i), idx.end());
-    const Directionality d = computeDirectionality(s.x[ui], s.x, idx, h);
-    sigma[ui] = d.sigma;
-    direction[ui] = d.direction;
+  const auto num_members = static_cast<std::ptrdiff_t>(members.size());
+  const int nthreads = resolveThreads(params.threads);
+  (void)nthreads;
+#pragma omp parallel num_threads(nthreads) if (num_members > 256)
+  {
+    std::vector<int> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(dynamic, 64)
+    for (std::ptrdiff_t m = 0; m < num_members; ++m) {
+      const int i = members[static_cast<std::size_t>(m)];
+      const auto ui = static_cast<std::size_t>(i);
+      grid.radiusSearch(s.x[ui], h, idx, d2);
+      idx.erase(std::remove(idx.begin(), idx.end(), i), idx.end());
+      const Directionality d = computeDirectionality(s.x[ui], s.x, idx, h);
+      sigma[ui] = d.sigma;
+      direction[ui] = d.direction;
+    }
   }
   const std::vector<double> smoothed =
       smoothSigma(sigma, members, s.x, grid, params.sigma_smoothing_k);
