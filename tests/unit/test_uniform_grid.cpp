@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -338,6 +340,39 @@ TEST(UniformGrid, RunsOnlyGivesTheSameRunsAndKeepsNoPoints)
         EXPECT_TRUE(indices.empty());
       }
   }
+}
+
+TEST(UniformGrid, CellOrderVisitsEachFinitePointOnceCellByCell)
+{
+  Points points = unit::boxCloud(800, 0.0, 1.0, 71);
+  points[3] = Eigen::Vector3d(kNaN, kNaN, kNaN);
+  const double cell = 0.2;
+  const std::vector<int> order = pcl::l1skeleton::cellOrder(points, cell);
+  ASSERT_EQ(order.size(), points.size() - 1);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0, expected = 0; k < sorted.size(); ++k, ++expected) {
+    if (expected == 3)
+      ++expected; // the NaN point is left out
+    ASSERT_EQ(sorted[k], static_cast<int>(expected));
+  }
+  // Each cell's points are contiguous in the order: a cell, once left, never comes back.
+  // Cells are counted from the lower corner of the finite points' box.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
+  for (const auto& p : points)
+    if (p.allFinite())
+      lo = lo.cwiseMin(p);
+  const auto cellOf = [&](int i) {
+    const Eigen::Vector3d p = points[static_cast<std::size_t>(i)] - lo;
+    return std::array<int, 3>{static_cast<int>(p.x() / cell), static_cast<int>(p.y() / cell),
+                              static_cast<int>(p.z() / cell)};
+  };
+  std::vector<std::array<int, 3>> left;
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (cellOf(order[k]) != cellOf(order[k - 1])) {
+      left.push_back(cellOf(order[k - 1]));
+      EXPECT_EQ(std::find(left.begin(), left.end(), cellOf(order[k])), left.end());
+    }
 }
 
 } // namespace

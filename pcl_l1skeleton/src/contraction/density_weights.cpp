@@ -3,6 +3,7 @@
  */
 #include <pcl_l1skeleton/contraction/density_weights.h>
 #include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/kernel.h>
 
 #include <algorithm>
@@ -41,7 +42,11 @@ std::vector<double>
 computeDensities(const Points& points, const NeighborSearch& search, double h_d, int threads)
 {
   std::vector<double> weights(points.size(), 1.0);
-  const auto n = static_cast<std::ptrdiff_t>(points.size());
+  // Visit the points cell by cell: consecutive queries then read the same part of the
+  // search structure, which stays in cache. Each density is computed alone, so the order
+  // changes no value.
+  const std::vector<int> order = cellOrder(points, h_d);
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads) if (n > 1000)
@@ -49,7 +54,8 @@ computeDensities(const Points& points, const NeighborSearch& search, double h_d,
     std::vector<int> idx;
     std::vector<double> d2;
 #pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t j = 0; j < n; ++j) {
+    for (std::ptrdiff_t o = 0; o < n; ++o) {
+      const int j = order[static_cast<std::size_t>(o)];
       const auto& q = points[static_cast<std::size_t>(j)];
       search.radiusSearch(q, h_d, idx, d2);
       double density = 1.0;
