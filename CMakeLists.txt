@@ -98,7 +98,7 @@ set_target_properties(pcl_l1skeleton PROPERTIES POSITION_INDEPENDENT_CODE ON
 # only when the compiler need not keep errno or floating-point traps exact; neither is read.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(${LIB_DIR}/src/contraction/packed_kernels.cpp PROPERTIES
-    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off;-Wno-psabi")
 endif()
 
 # --- I/O library: point cloud readers and skeleton graph writers ---------------------------

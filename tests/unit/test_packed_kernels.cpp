@@ -9,6 +9,7 @@
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/contraction_step.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
+#include <pcl_l1skeleton/contraction/kernel.h>
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
 #include <pcl_l1skeleton/contraction/packed_kernels.h>
 
@@ -17,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -134,6 +137,164 @@ TEST(PackedKernels, AttractionMatchesTheReference)
         EXPECT_LT((x + got.offset / got.total - want).norm(), 1e-5 * h) << trial;
       }
     }
+}
+
+// The vector loops define their result exactly: entry m of the gathered runs goes to lane
+// m % 8, the last lanes are padded with far entries that add 0, no FMA, and the lanes are
+// added in a fixed order. A scalar emulation of that order must give the same bits, on
+// whatever instruction set the loops were dispatched to (AVX2 or SSE2): so no vector
+// width, compiler reordering or contraction can change a skeleton.
+namespace lanes
+{
+constexpr int kLanes = 8;
+constexpr float kFar = 3.0e38f;
+
+float
+inverseSqrt(float x)
+{
+  std::int32_t i;
+  std::memcpy(&i, &x, sizeof i);
+  i = 0x5f3759df - (i >> 1);
+  float y;
+  std::memcpy(&y, &i, sizeof y);
+  const float half = x * 0.5f;
+  for (int step = 0; step < 3; ++step)
+    y = y * (1.5f - half * y * y);
+  return y;
+}
+
+float
+sum(const float (&v)[kLanes])
+{
+  return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
+}
+
+struct Entries
+{
+  std::vector<float> x, y, z, w;
+  std::vector<int> index;
+};
+
+// The gathered runs, padded to a multiple of the lanes.
+Entries
+gather(const PackedCloud& c, const std::vector<UniformGrid::Run>& runs, int pad_index)
+{
+  Entries e;
+  for (const auto& run : runs)
+    for (std::uint32_t k = run[0]; k < run[1]; ++k) {
+      e.x.push_back(c.x()[k]);
+      e.y.push_back(c.y()[k]);
+      e.z.push_back(c.z()[k]);
+      e.w.push_back(c.w()[k]);
+      e.index.push_back(c.index()[k]);
+    }
+  while (e.x.size() % kLanes != 0) {
+    e.x.push_back(kFar);
+    e.y.push_back(kFar);
+    e.z.push_back(kFar);
+    e.w.push_back(0.0f);
+    e.index.push_back(pad_index);
+  }
+  return e;
+}
+
+struct Query
+{
+  float q[3], k, g2, h2;
+};
+
+Query
+query(const PackedCloud& c, const Eigen::Vector3d& x, double h_true)
+{
+  const Eigen::Vector3d r = (x - c.origin()) / c.scale();
+  const double h = h_true / c.scale();
+  const float g = static_cast<float>(pcl::l1skeleton::kMinDistanceRatio * h);
+  return {{static_cast<float>(r.x()), static_cast<float>(r.y()), static_cast<float>(r.z())},
+          static_cast<float>(4.0 / (h * h)),
+          g * g,
+          static_cast<float>(h * h)};
+}
+} // namespace lanes
+
+TEST(PackedKernels, VectorLoopsGiveTheBitsOfTheirLaneOrder)
+{
+  const Points p = offsetCloud(3000, 13);
+  Random rng(14);
+  std::vector<double> w(p.size());
+  for (auto& v : w)
+    v = rng.uniform(0.1, 3.0);
+  PackedCloud packed;
+  packed.build(p, w, 0.05);
+  std::vector<UniformGrid::Run> runs;
+  for (int trial = 0; trial < 30; ++trial) {
+    const double h = rng.uniform(0.2, 0.6);
+    const int skip = static_cast<int>(rng.index(p.size()));
+    const Eigen::Vector3d x = p[static_cast<std::size_t>(skip)] + 0.05 * rng.inBox(-1.0, 1.0);
+    packed.grid().radiusRuns(x, 1.2 * h, runs);
+    const lanes::Query q = lanes::query(packed, x, h);
+    const lanes::Entries e = lanes::gather(packed, runs, skip);
+    ASSERT_GT(e.x.size(), 8u);
+
+    // Attraction, both weights.
+    for (const auto kind : {AttractionWeight::L1Median, AttractionWeight::GaussianMean}) {
+      const bool l1 = kind == AttractionWeight::L1Median;
+      float sx[8] = {}, sy[8] = {}, sz[8] = {}, st[8] = {};
+      for (std::size_t m = 0; m < e.x.size(); ++m) {
+        const std::size_t l = m % 8;
+        float dx = e.x[m] - q.q[0], dy = e.y[m] - q.q[1], dz = e.z[m] - q.q[2];
+        const float d2 = dx * dx + dy * dy + dz * dz;
+        float a = pcl::l1skeleton::negExp(d2 * q.k) * e.w[m];
+        if (l1)
+          a = a * lanes::inverseSqrt(d2 > q.g2 ? d2 : q.g2);
+        a = d2 <= q.h2 ? a : 0.0f;
+        dx = a > 0.0f ? dx : 0.0f;
+        dy = a > 0.0f ? dy : 0.0f;
+        dz = a > 0.0f ? dz : 0.0f;
+        sx[l] += a * dx;
+        sy[l] += a * dy;
+        sz[l] += a * dz;
+        st[l] += a;
+      }
+      const double s = packed.scale();
+      const auto got = pcl::l1skeleton::packedAttraction(packed, runs, x, h, kind);
+      EXPECT_EQ(got.offset.x(), lanes::sum(sx) * (l1 ? 1.0 : s)) << trial;
+      EXPECT_EQ(got.offset.y(), lanes::sum(sy) * (l1 ? 1.0 : s)) << trial;
+      EXPECT_EQ(got.offset.z(), lanes::sum(sz) * (l1 ? 1.0 : s)) << trial;
+      EXPECT_EQ(got.total, lanes::sum(st) / (l1 ? s : 1.0)) << trial;
+    }
+
+    // Sample sums: covariance, repulsion and count.
+    float c[10][8] = {};
+    int count = 0;
+    for (std::size_t m = 0; m < e.x.size(); ++m) {
+      const std::size_t l = m % 8;
+      float dx = q.q[0] - e.x[m], dy = q.q[1] - e.y[m], dz = q.q[2] - e.z[m];
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      float t = pcl::l1skeleton::negExp(d2 * q.k);
+      t = d2 <= q.h2 ? t : 0.0f;
+      t = e.index[m] != skip ? t : 0.0f;
+      dx = t > 0.0f ? dx : 0.0f;
+      dy = t > 0.0f ? dy : 0.0f;
+      dz = t > 0.0f ? dz : 0.0f;
+      const float b = t / (d2 > q.g2 ? d2 : q.g2);
+      const float terms[10] = {t * dx * dx, t * dx * dy, t * dx * dz, t * dy * dy, t * dy * dz,
+                               t * dz * dz, b * dx,      b * dy,      b * dz,      b};
+      for (int v = 0; v < 10; ++v)
+        c[v][l] += terms[v];
+      count += t > 0.0f ? 1 : 0;
+    }
+    const double s = packed.scale();
+    const auto got = pcl::l1skeleton::packedSampleSums(packed, runs, x, skip, h);
+    const int order[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(got.covariance(r, k), lanes::sum(c[order[r][k]]) * (s * s)) << trial;
+    EXPECT_EQ(got.offset.x(), lanes::sum(c[6]) / s) << trial;
+    EXPECT_EQ(got.offset.y(), lanes::sum(c[7]) / s) << trial;
+    EXPECT_EQ(got.offset.z(), lanes::sum(c[8]) / s) << trial;
+    EXPECT_EQ(got.total, lanes::sum(c[9]) / (s * s)) << trial;
+    EXPECT_EQ(got.neighbors, count) << trial;
+  }
 }
 
 TEST(PackedKernels, SampleSumsMatchTheReferences)

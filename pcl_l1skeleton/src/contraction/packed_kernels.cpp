@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 namespace pcl
 {
@@ -55,62 +57,174 @@ scratch()
   return g;
 }
 
-// The vector loops take plain pointers and a count, and write their sums through a pointer:
-// that keeps them simple enough for the compiler to vectorize (four or eight entries per
-// instruction).
-template <bool L1>
-void
-attractionLoop(const float* px, const float* py, const float* pz, const float* pw,
-               std::ptrdiff_t n, const float q[3], float k, float g2, float h2, float out[4])
+// The vector loops work on eight entries at a time in GCC/Clang vector types: eight
+// partial sums per quantity, entry j going to lane j % 8, added in a fixed order at the
+// end; the last entries are padded with entries that add exactly 0. The compiler may not
+// reorder floating-point operations, so the result is the same bits whatever the vector
+// width the code runs with: two SSE2 halves, or one AVX2 register in the clone that is
+// chosen at run time on CPUs that have it. No FMA is used (the file is built with
+// -ffp-contract=off and the AVX2 clone does not enable FMA): a fused multiply-add rounds
+// differently.
+using V8f = float __attribute__((vector_size(32)));
+using V8i = std::int32_t __attribute__((vector_size(32)));
+constexpr std::ptrdiff_t kLanes = 8;
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
+    !defined(PCL_L1SKELETON_NO_KERNEL_CLONES)
+#define PCL_L1SKELETON_KERNEL_CLONES __attribute__((target_clones("avx2", "default"), flatten))
+#else
+#define PCL_L1SKELETON_KERNEL_CLONES
+#endif
+
+inline V8f
+splat(float x)
 {
-  float sx = 0.0f, sy = 0.0f, sz = 0.0f, st = 0.0f;
-#pragma omp simd reduction(+ : sx, sy, sz, st)
-  for (std::ptrdiff_t j = 0; j < n; ++j) {
-    float dx = px[j] - q[0], dy = py[j] - q[1], dz = pz[j] - q[2];
-    const float d2 = dx * dx + dy * dy + dz * dz;
-    const float inv = L1 ? 1.0f / std::sqrt(std::max(d2, g2)) : 1.0f;
-    // The kernel is evaluated on every lane and then masked: a conditional call would
-    // keep the loop from vectorizing.
-    float a = negExp(k * d2) * pw[j] * inv;
-    a = d2 <= h2 ? a : 0.0f;
+  return V8f{} + x;
+}
+
+inline V8f
+load8(const float* p)
+{
+  V8f v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline V8i
+load8(const int* p)
+{
+  V8i v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+/** negExp() on eight lanes, the same operations in the same order. */
+inline V8f
+negExp8(V8f t)
+{
+  V8f c = t > 0.0f ? t : splat(0.0f);
+  c = c < 80.0f ? c : splat(80.0f);
+  const V8i n = __builtin_convertvector(c * 1.44269504088896341f + 0.5f, V8i);
+  const V8f fn = __builtin_convertvector(n, V8f);
+  const V8f u = (fn * 0.693145751953125f - c) + fn * 1.42860676533018e-06f;
+  V8f p = splat(1.0f / 720.0f);
+  p = p * u + 1.0f / 120.0f;
+  p = p * u + 1.0f / 24.0f;
+  p = p * u + 1.0f / 6.0f;
+  p = p * u + 0.5f;
+  p = p * u + 1.0f;
+  p = p * u + 1.0f;
+  const V8i bits = (127 - n) * (std::int32_t{1} << 23);
+  return p * (V8f)bits; // a vector cast reinterprets the bits
+}
+
+/** 1 / sqrt(x) for x > 0 (normal), within a few units in the last place: the classic
+ *  estimate and three Newton steps, in plain arithmetic so that every lane is the same
+ *  bits on every instruction set. */
+inline V8f
+inverseSqrt8(V8f x)
+{
+  const V8i i = 0x5f3759df - ((V8i)x >> 1);
+  V8f y = (V8f)i;
+  const V8f half = x * 0.5f;
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  return y;
+}
+
+inline float
+sumLanes(V8f v)
+{
+  return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
+}
+
+/** The n <= 8 entries from p, padded with pad. */
+inline V8f
+loadTail(const float* p, std::ptrdiff_t n, float pad)
+{
+  float lane[kLanes];
+  for (std::ptrdiff_t l = 0; l < kLanes; ++l)
+    lane[l] = l < n ? p[l] : pad;
+  return load8(lane);
+}
+
+inline V8i
+loadTail(const int* p, std::ptrdiff_t n, int pad)
+{
+  int lane[kLanes];
+  for (std::ptrdiff_t l = 0; l < kLanes; ++l)
+    lane[l] = l < n ? p[l] : pad;
+  return load8(lane);
+}
+
+// A padding entry lies so far away that its squared distance overflows: it is outside h,
+// masked to 0 like any entry outside h.
+constexpr float kFarAway = 3.0e38f;
+
+struct AttractionLanes
+{
+  V8f sx{}, sy{}, sz{}, st{};
+
+  template <bool L1>
+  void
+  add(V8f px, V8f py, V8f pz, V8f pw, const float q[3], float k, float g2, float h2)
+  {
+    V8f dx = px - q[0], dy = py - q[1], dz = pz - q[2];
+    const V8f d2 = dx * dx + dy * dy + dz * dz;
+    V8f a = negExp8(d2 * k) * pw;
+    if (L1)
+      a = a * inverseSqrt8(d2 > g2 ? d2 : splat(g2));
+    a = d2 <= h2 ? a : splat(0.0f);
     // A masked entry may be so far away that its offset overflowed: 0 * inf would poison
     // the sums.
-    dx = a > 0.0f ? dx : 0.0f;
-    dy = a > 0.0f ? dy : 0.0f;
-    dz = a > 0.0f ? dz : 0.0f;
+    dx = a > 0.0f ? dx : splat(0.0f);
+    dy = a > 0.0f ? dy : splat(0.0f);
+    dz = a > 0.0f ? dz : splat(0.0f);
     sx += a * dx;
     sy += a * dy;
     sz += a * dz;
     st += a;
   }
-  out[0] = sx;
-  out[1] = sy;
-  out[2] = sz;
-  out[3] = st;
+};
+
+template <bool L1>
+PCL_L1SKELETON_KERNEL_CLONES void
+attractionLoop(const float* px, const float* py, const float* pz, const float* pw,
+               std::ptrdiff_t n, const float q[3], float k, float g2, float h2, float out[4])
+{
+  AttractionLanes s;
+  std::ptrdiff_t j = 0;
+  for (; j + kLanes <= n; j += kLanes)
+    s.add<L1>(load8(px + j), load8(py + j), load8(pz + j), load8(pw + j), q, k, g2, h2);
+  if (j < n)
+    s.add<L1>(loadTail(px + j, n - j, kFarAway), loadTail(py + j, n - j, kFarAway),
+              loadTail(pz + j, n - j, kFarAway), loadTail(pw + j, n - j, 0.0f), q, k, g2, h2);
+  out[0] = sumLanes(s.sx);
+  out[1] = sumLanes(s.sy);
+  out[2] = sumLanes(s.sz);
+  out[3] = sumLanes(s.st);
 }
 
-// d = x - x_i', as in repulsionTerm() and computeDirectionality(); out: the covariance
-// xx xy xz yy yz zz, the repulsion offset and total; count: the entries within h.
-void
-sampleLoop(const float* px, const float* py, const float* pz, const int* idx, std::ptrdiff_t n,
-           const float q[3], int skip, float k, float g2, float h2, float out[10], int* count)
+struct SampleLanes
 {
-  float cxx = 0.0f, cxy = 0.0f, cxz = 0.0f, cyy = 0.0f, cyz = 0.0f, czz = 0.0f;
-  float ox = 0.0f, oy = 0.0f, oz = 0.0f, ot = 0.0f;
-  int c = 0;
-#pragma omp simd reduction(+ : cxx, cxy, cxz, cyy, cyz, czz, ox, oy, oz, ot, c)
-  for (std::ptrdiff_t j = 0; j < n; ++j) {
-    float dx = q[0] - px[j], dy = q[1] - py[j], dz = q[2] - pz[j];
-    const float d2 = dx * dx + dy * dy + dz * dz;
-    // Masks rather than one combined condition: this form vectorizes. theta(h) = exp(-4)
-    // is far above zero, so t > 0 exactly for the entries that count.
-    float t = negExp(k * d2);
-    t = d2 <= h2 ? t : 0.0f;
-    t = idx[j] != skip ? t : 0.0f;
-    dx = t > 0.0f ? dx : 0.0f; // as in attractionLoop: no 0 * inf
-    dy = t > 0.0f ? dy : 0.0f;
-    dz = t > 0.0f ? dz : 0.0f;
-    const float b = t / std::max(d2, g2);
+  V8f cxx{}, cxy{}, cxz{}, cyy{}, cyz{}, czz{};
+  V8f ox{}, oy{}, oz{}, ot{};
+  V8i c{};
+
+  void
+  add(V8f px, V8f py, V8f pz, V8i idx, const float q[3], int skip, float k, float g2, float h2)
+  {
+    V8f dx = q[0] - px, dy = q[1] - py, dz = q[2] - pz;
+    const V8f d2 = dx * dx + dy * dy + dz * dz;
+    // theta(h) = exp(-4) is far above zero, so t > 0 exactly for the entries that count.
+    V8f t = negExp8(d2 * k);
+    t = d2 <= h2 ? t : splat(0.0f);
+    t = idx != skip ? t : splat(0.0f);
+    dx = t > 0.0f ? dx : splat(0.0f); // as in attraction: no 0 * inf
+    dy = t > 0.0f ? dy : splat(0.0f);
+    dz = t > 0.0f ? dz : splat(0.0f);
+    const V8f b = t / (d2 > g2 ? d2 : splat(g2));
     cxx += t * dx * dx;
     cxy += t * dx * dy;
     cxz += t * dx * dz;
@@ -121,18 +235,36 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx, st
     oy += b * dy;
     oz += b * dz;
     ot += b;
-    c += t > 0.0f ? 1 : 0;
+    c += t > 0.0f ? V8i{} + 1 : V8i{};
   }
-  out[0] = cxx;
-  out[1] = cxy;
-  out[2] = cxz;
-  out[3] = cyy;
-  out[4] = cyz;
-  out[5] = czz;
-  out[6] = ox;
-  out[7] = oy;
-  out[8] = oz;
-  out[9] = ot;
+};
+
+// d = x - x_i', as in repulsionTerm() and computeDirectionality(); out: the covariance
+// xx xy xz yy yz zz, the repulsion offset and total; count: the entries within h.
+PCL_L1SKELETON_KERNEL_CLONES void
+sampleLoop(const float* px, const float* py, const float* pz, const int* idx, std::ptrdiff_t n,
+           const float q[3], int skip, float k, float g2, float h2, float out[10], int* count)
+{
+  SampleLanes s;
+  std::ptrdiff_t j = 0;
+  for (; j + kLanes <= n; j += kLanes)
+    s.add(load8(px + j), load8(py + j), load8(pz + j), load8(idx + j), q, skip, k, g2, h2);
+  if (j < n)
+    s.add(loadTail(px + j, n - j, kFarAway), loadTail(py + j, n - j, kFarAway),
+          loadTail(pz + j, n - j, kFarAway), loadTail(idx + j, n - j, skip), q, skip, k, g2, h2);
+  out[0] = sumLanes(s.cxx);
+  out[1] = sumLanes(s.cxy);
+  out[2] = sumLanes(s.cxz);
+  out[3] = sumLanes(s.cyy);
+  out[4] = sumLanes(s.cyz);
+  out[5] = sumLanes(s.czz);
+  out[6] = sumLanes(s.ox);
+  out[7] = sumLanes(s.oy);
+  out[8] = sumLanes(s.oz);
+  out[9] = sumLanes(s.ot);
+  int c = 0;
+  for (std::ptrdiff_t l = 0; l < kLanes; ++l)
+    c += s.c[l];
   *count = c;
 }
 
