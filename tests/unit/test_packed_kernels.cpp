@@ -139,7 +139,7 @@ TEST(PackedKernels, AttractionMatchesTheReference)
     }
 }
 
-// The vector loops define their result exactly: entry m of the gathered runs goes to lane
+// The vector loops define their result exactly: entry m of the order below goes to lane
 // m % 8, the last lanes are padded with far entries that add 0, no FMA, and the lanes are
 // added in a fixed order. A scalar emulation of that order must give the same bits, on
 // whatever instruction set the loops were dispatched to (AVX2 or SSE2): so no vector
@@ -175,19 +175,49 @@ struct Entries
   std::vector<int> index;
 };
 
-// The gathered runs, padded to a multiple of the lanes.
+// The entries in the order the loops put them in lanes: each run's blocks of eight where
+// they lie, the rest of each run held in a buffer that becomes a block whenever it holds
+// eight, and the buffer's remainder padded at the end.
 Entries
 gather(const PackedCloud& c, const std::vector<UniformGrid::Run>& runs, int pad_index)
 {
-  Entries e;
-  for (const auto& run : runs)
-    for (std::uint32_t k = run[0]; k < run[1]; ++k) {
-      e.x.push_back(c.x()[k]);
-      e.y.push_back(c.y()[k]);
-      e.z.push_back(c.z()[k]);
-      e.w.push_back(c.w()[k]);
-      e.index.push_back(c.index()[k]);
+  Entries e, held;
+  const auto push = [&c](Entries& to, std::uint32_t k) {
+    to.x.push_back(c.x()[k]);
+    to.y.push_back(c.y()[k]);
+    to.z.push_back(c.z()[k]);
+    to.w.push_back(c.w()[k]);
+    to.index.push_back(c.index()[k]);
+  };
+  const auto moveBlock = [&e, &held]() {
+    for (int l = 0; l < kLanes; ++l) {
+      e.x.push_back(held.x[l]);
+      e.y.push_back(held.y[l]);
+      e.z.push_back(held.z[l]);
+      e.w.push_back(held.w[l]);
+      e.index.push_back(held.index[l]);
     }
+    for (auto* v : {&held.x, &held.y, &held.z, &held.w})
+      v->erase(v->begin(), v->begin() + kLanes);
+    held.index.erase(held.index.begin(), held.index.begin() + kLanes);
+  };
+  for (const auto& run : runs) {
+    std::uint32_t k = run[0];
+    for (; k + kLanes <= run[1]; k += kLanes)
+      for (int l = 0; l < kLanes; ++l)
+        push(e, k + static_cast<std::uint32_t>(l));
+    for (; k < run[1]; ++k)
+      push(held, k);
+    if (held.x.size() >= static_cast<std::size_t>(kLanes))
+      moveBlock();
+  }
+  for (std::size_t l = 0; l < held.x.size(); ++l) {
+    e.x.push_back(held.x[l]);
+    e.y.push_back(held.y[l]);
+    e.z.push_back(held.z[l]);
+    e.w.push_back(held.w[l]);
+    e.index.push_back(held.index[l]);
+  }
   while (e.x.size() % kLanes != 0) {
     e.x.push_back(kFar);
     e.y.push_back(kFar);

@@ -16,50 +16,9 @@ namespace l1skeleton
 {
 namespace
 {
-// Each run is summed in single precision (vector lanes), the runs in double: a run holds at
-// most a row of cells, so the float sums stay short.
-// The entries of the runs copied into one contiguous block, so that the sums below run as
-// one long vector loop: runs are rows of a few cells, too short to vectorize one by one.
-struct Gathered
-{
-  std::vector<float> x, y, z, w;
-  std::vector<int> index;
-
-  void
-  fill(const PackedCloud& c, const std::vector<UniformGrid::Run>& runs, bool with_index)
-  {
-    std::size_t n = 0;
-    for (const auto& run : runs)
-      n += run[1] - run[0];
-    x.resize(n);
-    y.resize(n);
-    z.resize(n);
-    w.resize(n);
-    index.resize(with_index ? n : 0);
-    std::size_t at = 0;
-    for (const auto& run : runs) {
-      const std::size_t len = run[1] - run[0];
-      std::copy_n(c.x() + run[0], len, x.data() + at);
-      std::copy_n(c.y() + run[0], len, y.data() + at);
-      std::copy_n(c.z() + run[0], len, z.data() + at);
-      std::copy_n(c.w() + run[0], len, w.data() + at);
-      if (with_index)
-        std::copy_n(c.index() + run[0], len, index.data() + at);
-      at += len;
-    }
-  }
-};
-
-Gathered&
-scratch()
-{
-  static thread_local Gathered g;
-  return g;
-}
-
 // The vector loops work on eight entries at a time in GCC/Clang vector types: eight
-// partial sums per quantity, entry j going to lane j % 8, added in a fixed order at the
-// end; the last entries are padded with entries that add exactly 0. The compiler may not
+// partial sums per quantity, added in a fixed order at the end; entries that only fill a
+// lane add exactly 0. The compiler may not
 // reorder floating-point operations, so the result is the same bits whatever the vector
 // width the code runs with: two SSE2 halves, or one AVX2 register in the clone that is
 // chosen at run time on CPUs that have it. No FMA is used (the file is built with
@@ -188,18 +147,42 @@ struct AttractionLanes
   }
 };
 
+// The loops read the runs where they lie, eight entries at a time; the last entries of
+// each run (fewer than eight) wait in a small buffer that is summed whenever it holds eight,
+// and the buffer's remainder is padded at the end. The lane of an entry thus depends only
+// on the runs, never on the instruction set.
 template <bool L1>
 PCL_L1SKELETON_KERNEL_CLONES void
 attractionLoop(const float* px, const float* py, const float* pz, const float* pw,
-               std::ptrdiff_t n, const float q[3], float k, float g2, float h2, float out[4])
+               const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], float k,
+               float g2, float h2, float out[4])
 {
   AttractionLanes s;
-  std::ptrdiff_t j = 0;
-  for (; j + kLanes <= n; j += kLanes)
-    s.add<L1>(load8(px + j), load8(py + j), load8(pz + j), load8(pw + j), q, k, g2, h2);
-  if (j < n)
-    s.add<L1>(loadTail(px + j, n - j, kFarAway), loadTail(py + j, n - j, kFarAway),
-              loadTail(pz + j, n - j, kFarAway), loadTail(pw + j, n - j, 0.0f), q, k, g2, h2);
+  float bx[2 * kLanes], by[2 * kLanes], bz[2 * kLanes], bw[2 * kLanes];
+  std::ptrdiff_t held = 0;
+  for (std::size_t r = 0; r < num_runs; ++r) {
+    auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
+    const auto end = static_cast<std::ptrdiff_t>(runs[r][1]);
+    for (; j + kLanes <= end; j += kLanes)
+      s.add<L1>(load8(px + j), load8(py + j), load8(pz + j), load8(pw + j), q, k, g2, h2);
+    for (; j < end; ++j, ++held) {
+      bx[held] = px[j];
+      by[held] = py[j];
+      bz[held] = pz[j];
+      bw[held] = pw[j];
+    }
+    if (held >= kLanes) {
+      s.add<L1>(load8(bx), load8(by), load8(bz), load8(bw), q, k, g2, h2);
+      held -= kLanes;
+      std::copy_n(bx + kLanes, held, bx);
+      std::copy_n(by + kLanes, held, by);
+      std::copy_n(bz + kLanes, held, bz);
+      std::copy_n(bw + kLanes, held, bw);
+    }
+  }
+  if (held > 0)
+    s.add<L1>(loadTail(bx, held, kFarAway), loadTail(by, held, kFarAway),
+              loadTail(bz, held, kFarAway), loadTail(bw, held, 0.0f), q, k, g2, h2);
   out[0] = sumLanes(s.sx);
   out[1] = sumLanes(s.sy);
   out[2] = sumLanes(s.sz);
@@ -242,16 +225,37 @@ struct SampleLanes
 // d = x - x_i', as in repulsionTerm() and computeDirectionality(); out: the covariance
 // xx xy xz yy yz zz, the repulsion offset and total; count: the entries within h.
 PCL_L1SKELETON_KERNEL_CLONES void
-sampleLoop(const float* px, const float* py, const float* pz, const int* idx, std::ptrdiff_t n,
-           const float q[3], int skip, float k, float g2, float h2, float out[10], int* count)
+sampleLoop(const float* px, const float* py, const float* pz, const int* idx,
+           const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], int skip,
+           float k, float g2, float h2, float out[10], int* count)
 {
   SampleLanes s;
-  std::ptrdiff_t j = 0;
-  for (; j + kLanes <= n; j += kLanes)
-    s.add(load8(px + j), load8(py + j), load8(pz + j), load8(idx + j), q, skip, k, g2, h2);
-  if (j < n)
-    s.add(loadTail(px + j, n - j, kFarAway), loadTail(py + j, n - j, kFarAway),
-          loadTail(pz + j, n - j, kFarAway), loadTail(idx + j, n - j, skip), q, skip, k, g2, h2);
+  float bx[2 * kLanes], by[2 * kLanes], bz[2 * kLanes];
+  int bi[2 * kLanes];
+  std::ptrdiff_t held = 0;
+  for (std::size_t r = 0; r < num_runs; ++r) {
+    auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
+    const auto end = static_cast<std::ptrdiff_t>(runs[r][1]);
+    for (; j + kLanes <= end; j += kLanes)
+      s.add(load8(px + j), load8(py + j), load8(pz + j), load8(idx + j), q, skip, k, g2, h2);
+    for (; j < end; ++j, ++held) {
+      bx[held] = px[j];
+      by[held] = py[j];
+      bz[held] = pz[j];
+      bi[held] = idx[j];
+    }
+    if (held >= kLanes) {
+      s.add(load8(bx), load8(by), load8(bz), load8(bi), q, skip, k, g2, h2);
+      held -= kLanes;
+      std::copy_n(bx + kLanes, held, bx);
+      std::copy_n(by + kLanes, held, by);
+      std::copy_n(bz + kLanes, held, bz);
+      std::copy_n(bi + kLanes, held, bi);
+    }
+  }
+  if (held > 0)
+    s.add(loadTail(bx, held, kFarAway), loadTail(by, held, kFarAway), loadTail(bz, held, kFarAway),
+          loadTail(bi, held, skip), q, skip, k, g2, h2);
   out[0] = sumLanes(s.cxx);
   out[1] = sumLanes(s.cxy);
   out[2] = sumLanes(s.cxz);
@@ -297,11 +301,9 @@ AttractionSums
 attractionOverRuns(const PackedCloud& c, const std::vector<UniformGrid::Run>& runs, const Eigen::Vector3d& x, double h)
 {
   const Query q = makeQuery(c, x, h);
-  Gathered& e = scratch();
-  e.fill(c, runs, false);
   float sums[4];
-  attractionLoop<L1>(e.x.data(), e.y.data(), e.z.data(), e.w.data(),
-                     static_cast<std::ptrdiff_t>(e.x.size()), q.q, q.k, q.g2, q.h2, sums);
+  attractionLoop<L1>(c.x(), c.y(), c.z(), c.w(), runs.data(), runs.size(), q.q, q.k, q.g2, q.h2,
+                     sums);
   // Back to the cloud's own units (powers of two: exact): offsets scale with s, and the
   // L1 weight theta / r with 1 / s.
   const double s = c.scale();
@@ -331,12 +333,10 @@ packedSampleSums(const PackedCloud& samples,
                  double h)
 {
   const Query q = makeQuery(samples, x, h);
-  Gathered& e = scratch();
-  e.fill(samples, runs, true);
   float sums[10];
   int count = 0;
-  sampleLoop(e.x.data(), e.y.data(), e.z.data(), e.index.data(),
-             static_cast<std::ptrdiff_t>(e.x.size()), q.q, skip, q.k, q.g2, q.h2, sums, &count);
+  sampleLoop(samples.x(), samples.y(), samples.z(), samples.index(), runs.data(), runs.size(),
+             q.q, skip, q.k, q.g2, q.h2, sums, &count);
   // Back to the cloud's own units (powers of two: exact): d d^T scales with s^2, and the
   // repulsion weight theta / r^2 with 1 / s^2.
   const double s = samples.scale();
