@@ -187,3 +187,42 @@ TEST(Directionality, InvariantUnderRigidMotion)
 }
 
 } // namespace
+
+// The closed-form sigma of the contraction against the eigendecomposition of
+// directionalityFromCovariance: random covariances of every shape (isotropic, flat, a
+// line, nearly isotropic, nearly a line), scales from 1e-6 to 1e6, and degenerate ones.
+TEST(Directionality, ClosedFormSigmaMatchesTheEigendecomposition)
+{
+  Random rng(91);
+  int cases = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double scale = std::pow(10.0, rng.uniform(-6.0, 6.0));
+    Eigen::Vector3d lambda(rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0), rng.uniform(0.0, 1.0));
+    switch (trial % 6) {
+    case 0: lambda = Eigen::Vector3d::Ones(); break;                              // isotropic
+    case 1: lambda.z() = 0.0; break;                                              // flat
+    case 2: lambda.y() = lambda.z() = 0.0; break;                                 // a line
+    case 3: lambda = Eigen::Vector3d::Ones() + 1e-9 * lambda; break;              // nearly isotropic
+    case 4: lambda.y() *= 1e-9; lambda.z() *= 1e-9; break;                        // nearly a line
+    default: break;
+    }
+    const Eigen::Matrix3d rotation =
+        Eigen::Quaterniond(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))
+            .normalized()
+            .toRotationMatrix();
+    const Eigen::Matrix3d c = rotation * (scale * scale * lambda).asDiagonal() * rotation.transpose();
+    const double h = scale;
+    const double want = pcl::l1skeleton::directionalityFromCovariance(c, 10, h).sigma;
+    const double got = pcl::l1skeleton::sigmaFromCovariance(c, h);
+    ASSERT_NEAR(got, want, 1e-9) << "trial " << trial << " lambda " << lambda.transpose();
+    ASSERT_GE(got, 1.0 / 3.0);
+    ASSERT_LE(got, 1.0);
+    ++cases;
+  }
+  EXPECT_EQ(cases, 3000);
+  // Degenerate: zero, and negligible against h, give 1/3 as the eigendecomposition does.
+  EXPECT_EQ(pcl::l1skeleton::sigmaFromCovariance(Eigen::Matrix3d::Zero(), 1.0), 1.0 / 3.0);
+  EXPECT_EQ(pcl::l1skeleton::sigmaFromCovariance(1e-30 * Eigen::Matrix3d::Identity(), 1.0), 1.0 / 3.0);
+  EXPECT_EQ(pcl::l1skeleton::directionalityFromCovariance(Eigen::Matrix3d::Zero(), 0, 1.0).sigma,
+            1.0 / 3.0);
+}

@@ -100,7 +100,7 @@ contractAtRadius(const Points& points,
           const SampleSums b = packedSampleSums(others, sample_runs, x, static_cast<int>(i), h);
           sample_count[static_cast<std::size_t>(m)] = b.neighbors;
           // sigma_i^k of Eq. (2) at the current iterate, then Eq. (4).
-          const double sigma = directionalityFromCovariance(b.covariance, b.neighbors, h).sigma;
+          const double sigma = sigmaFromCovariance(b.covariance, h);
           y = x + a.offset / a.total;
           if (b.total > 0.0)
             y += params.mu * sigma * (b.offset / b.total);

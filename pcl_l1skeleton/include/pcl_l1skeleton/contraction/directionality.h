@@ -43,5 +43,16 @@ computeDirectionality(const Eigen::Vector3d& x,
 Directionality
 directionalityFromCovariance(const Eigen::Matrix3d& covariance, int neighbors, double h);
 
+/** \brief sigma of Eq. (2) alone from a weighted covariance, by the closed form of the
+ *  largest eigenvalue of a symmetric 3x3 matrix (trigonometric solution of its
+ *  characteristic cubic) instead of a full eigendecomposition: the contraction needs sigma
+ *  at every sample in every iteration, and no direction. Equal to
+ *  directionalityFromCovariance(covariance, n, h).sigma up to rounding (tested), and 1/3
+ *  for a degenerate matrix as there.
+ *  \param[in] covariance the weighted covariance (symmetric)
+ *  \param[in] h the neighbourhood radius (scale of the degeneracy test) */
+double
+sigmaFromCovariance(const Eigen::Matrix3d& covariance, double h);
+
 } // namespace l1skeleton
 } // namespace pcl
