@@ -20,6 +20,8 @@ namespace
 // Candidates within this fraction of h from an accepted branch, but stepped over by the
 // trace, lie on that branch: they are absorbed rather than left to form a parallel copy.
 constexpr double kAbsorbRatio = 0.5;
+// Cell of the grid for the k-nearest queries, as a ratio of h.
+constexpr double kNearestCellRatio = 0.125;
 } // namespace
 
 int
@@ -58,8 +60,14 @@ detectBranches(SampleState& s, double h, const Parameters& params)
       direction[ui] = d.direction;
     }
   }
+  // The k nearest samples of the smoothing lie far inside h once samples have contracted:
+  // a grid of finer cells finds them (exactly, the same answer) without scanning all of
+  // the thousands of samples within h.
+  UniformGrid nearest_grid;
+  nearest_grid.build(s.positionsWhere([&](std::size_t i) { return s.isMoving(i); }),
+                     kNearestCellRatio * h);
   const std::vector<double> smoothed =
-      smoothSigma(sigma, members, s.x, grid, params.sigma_smoothing_k);
+      smoothSigma(sigma, members, s.x, nearest_grid, params.sigma_smoothing_k);
 
   std::vector<char> candidate(s.size(), 0);
   for (const int i : members)

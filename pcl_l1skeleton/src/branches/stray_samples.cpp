@@ -33,8 +33,10 @@ removeStraySamples(SampleState& s, double h)
     outward[static_cast<std::size_t>(chain.back())] = dir(chain.back(), chain[chain.size() - 2]);
   }
 
+  // Fine cells: the test below needs only the nearest other sample, which in a contracted
+  // neighbourhood lies far inside h (a radius query would return thousands).
   UniformGrid all, branch;
-  all.build(s.positionsWhere([&](std::size_t i) { return !s.isRemoved(i); }), h);
+  all.build(s.positionsWhere([&](std::size_t i) { return !s.isRemoved(i); }), 0.125 * h);
   branch.build(s.positionsWhere([&](std::size_t i) { return s.label[i] == SampleLabel::Branch; }),
                0.5 * h);
   std::vector<int> idx;
@@ -43,8 +45,9 @@ removeStraySamples(SampleState& s, double h)
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.label[i] != SampleLabel::NonBranch)
       continue; // bridges carry links and are never dropped here
-    all.radiusSearch(s.x[i], h, idx, d2);
-    if (idx.size() <= 1) { // only itself: alone in its neighbourhood
+    // Itself and its nearest other sample: alone when that one is beyond h (or absent).
+    all.nearestKSearch(s.x[i], 2, idx, d2);
+    if (idx.size() <= 1 || d2[1] > h * h) {
       doomed.push_back(static_cast<int>(i));
       continue;
     }
