@@ -151,6 +151,54 @@ struct AttractionLanes
 // each run (fewer than eight) wait in a small buffer that is summed whenever it holds eight,
 // and the buffer's remainder is padded at the end. The lane of an entry thus depends only
 // on the runs, never on the instruction set.
+//
+// forEachBlock calls visit(fields, index) for every block of eight entries of the runs:
+// NF float arrays (padded with pads[f]) and, when index is not null, an int array (padded
+// with index_pad).
+template <std::size_t NF, typename Visit>
+inline void
+forEachBlock(const float* const (&fields)[NF],
+             const float (&pads)[NF],
+             const int* index,
+             int index_pad,
+             const UniformGrid::Run* runs,
+             std::size_t num_runs,
+             Visit&& visit)
+{
+  float held[NF][2 * kLanes];
+  int held_index[2 * kLanes];
+  std::ptrdiff_t count = 0;
+  V8f block[NF];
+  for (std::size_t r = 0; r < num_runs; ++r) {
+    auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
+    const auto end = static_cast<std::ptrdiff_t>(runs[r][1]);
+    for (; j + kLanes <= end; j += kLanes) {
+      for (std::size_t f = 0; f < NF; ++f)
+        block[f] = load8(fields[f] + j);
+      visit(block, index ? load8(index + j) : V8i{});
+    }
+    for (; j < end; ++j, ++count) {
+      for (std::size_t f = 0; f < NF; ++f)
+        held[f][count] = fields[f][j];
+      held_index[count] = index ? index[j] : 0;
+    }
+    if (count >= kLanes) {
+      for (std::size_t f = 0; f < NF; ++f)
+        block[f] = load8(held[f]);
+      visit(block, load8(held_index));
+      count -= kLanes;
+      for (std::size_t f = 0; f < NF; ++f)
+        std::copy_n(held[f] + kLanes, count, held[f]);
+      std::copy_n(held_index + kLanes, count, held_index);
+    }
+  }
+  if (count > 0) {
+    for (std::size_t f = 0; f < NF; ++f)
+      block[f] = loadTail(held[f], count, pads[f]);
+    visit(block, loadTail(held_index, count, index_pad));
+  }
+}
+
 template <bool L1>
 PCL_L1SKELETON_KERNEL_CLONES void
 attractionLoop(const float* px, const float* py, const float* pz, const float* pw,
@@ -158,31 +206,11 @@ attractionLoop(const float* px, const float* py, const float* pz, const float* p
                float g2, float h2, float out[4])
 {
   AttractionLanes s;
-  float bx[2 * kLanes], by[2 * kLanes], bz[2 * kLanes], bw[2 * kLanes];
-  std::ptrdiff_t held = 0;
-  for (std::size_t r = 0; r < num_runs; ++r) {
-    auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
-    const auto end = static_cast<std::ptrdiff_t>(runs[r][1]);
-    for (; j + kLanes <= end; j += kLanes)
-      s.add<L1>(load8(px + j), load8(py + j), load8(pz + j), load8(pw + j), q, k, g2, h2);
-    for (; j < end; ++j, ++held) {
-      bx[held] = px[j];
-      by[held] = py[j];
-      bz[held] = pz[j];
-      bw[held] = pw[j];
-    }
-    if (held >= kLanes) {
-      s.add<L1>(load8(bx), load8(by), load8(bz), load8(bw), q, k, g2, h2);
-      held -= kLanes;
-      std::copy_n(bx + kLanes, held, bx);
-      std::copy_n(by + kLanes, held, by);
-      std::copy_n(bz + kLanes, held, bz);
-      std::copy_n(bw + kLanes, held, bw);
-    }
-  }
-  if (held > 0)
-    s.add<L1>(loadTail(bx, held, kFarAway), loadTail(by, held, kFarAway),
-              loadTail(bz, held, kFarAway), loadTail(bw, held, 0.0f), q, k, g2, h2);
+  const float* const fields[4] = {px, py, pz, pw};
+  const float pads[4] = {kFarAway, kFarAway, kFarAway, 0.0f};
+  forEachBlock(fields, pads, nullptr, 0, runs, num_runs, [&](const V8f (&v)[4], V8i) {
+    s.add<L1>(v[0], v[1], v[2], v[3], q, k, g2, h2);
+  });
   out[0] = sumLanes(s.sx);
   out[1] = sumLanes(s.sy);
   out[2] = sumLanes(s.sz);
@@ -230,32 +258,11 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx,
            float k, float g2, float h2, float out[10], int* count)
 {
   SampleLanes s;
-  float bx[2 * kLanes], by[2 * kLanes], bz[2 * kLanes];
-  int bi[2 * kLanes];
-  std::ptrdiff_t held = 0;
-  for (std::size_t r = 0; r < num_runs; ++r) {
-    auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
-    const auto end = static_cast<std::ptrdiff_t>(runs[r][1]);
-    for (; j + kLanes <= end; j += kLanes)
-      s.add(load8(px + j), load8(py + j), load8(pz + j), load8(idx + j), q, skip, k, g2, h2);
-    for (; j < end; ++j, ++held) {
-      bx[held] = px[j];
-      by[held] = py[j];
-      bz[held] = pz[j];
-      bi[held] = idx[j];
-    }
-    if (held >= kLanes) {
-      s.add(load8(bx), load8(by), load8(bz), load8(bi), q, skip, k, g2, h2);
-      held -= kLanes;
-      std::copy_n(bx + kLanes, held, bx);
-      std::copy_n(by + kLanes, held, by);
-      std::copy_n(bz + kLanes, held, bz);
-      std::copy_n(bi + kLanes, held, bi);
-    }
-  }
-  if (held > 0)
-    s.add(loadTail(bx, held, kFarAway), loadTail(by, held, kFarAway), loadTail(bz, held, kFarAway),
-          loadTail(bi, held, skip), q, skip, k, g2, h2);
+  const float* const fields[3] = {px, py, pz};
+  const float pads[3] = {kFarAway, kFarAway, kFarAway};
+  forEachBlock(fields, pads, idx, skip, runs, num_runs, [&](const V8f (&v)[3], V8i index) {
+    s.add(v[0], v[1], v[2], index, q, skip, k, g2, h2);
+  });
   out[0] = sumLanes(s.cxx);
   out[1] = sumLanes(s.cxy);
   out[2] = sumLanes(s.cxz);
