@@ -22,14 +22,14 @@ PackedCloud::build(const Points& points, const std::vector<double>& weights, dou
   if (extent > 0.0 && std::isfinite(extent))
     std::frexp(extent, &exponent); // extent = m 2^exponent, m in [0.5, 1)
   scale_ = std::ldexp(1.0, exponent);
-  index_ = grid_.sortedIndices();
-  const std::size_t n = index_.size();
+  const std::vector<int>& index = grid_.sortedIndices();
+  const std::size_t n = index.size();
   x_.resize(n);
   y_.resize(n);
   z_.resize(n);
   w_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const auto j = static_cast<std::size_t>(index_[k]);
+    const auto j = static_cast<std::size_t>(index[k]);
     const Eigen::Vector3d p = (points[j] - origin_) / scale_;
     x_[k] = static_cast<float>(p.x());
     y_[k] = static_cast<float>(p.y());

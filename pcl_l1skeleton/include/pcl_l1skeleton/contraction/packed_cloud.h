@@ -46,7 +46,7 @@ public:
   std::size_t
   size() const
   {
-    return index_.size();
+    return grid_.sortedIndices().size();
   }
   const float*
   x() const
@@ -71,7 +71,7 @@ public:
   const int*
   index() const
   {
-    return index_.data();
+    return grid_.sortedIndices().data(); // the grid's cell order is the entries' order
   }
 
   /** \brief The point the stored coordinates are relative to. */
@@ -93,7 +93,6 @@ private:
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double scale_ = 1.0;
   std::vector<float> x_, y_, z_, w_;
-  std::vector<int> index_;
 };
 
 } // namespace l1skeleton
