@@ -242,28 +242,23 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
                         std::vector<double>& sqr_distances) const
 {
   const double r2 = radius * radius;
-  if (sorted_points_.size() != sorted_.size()) { // no sorted copy: through the index
-    const Points& pts = *pts_;
+  const auto scan = [&](auto&& point) {
     forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
       for (std::uint32_t s = begin; s < end; ++s) {
-        const double d2 = (pts[static_cast<std::size_t>(sorted_[s])] - query).squaredNorm();
+        const double d2 = (point(s) - query).squaredNorm();
         if (d2 <= r2) {
           indices.push_back(sorted_[s]);
           sqr_distances.push_back(d2);
         }
       }
     });
-    return;
-  }
-  forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t s = begin; s < end; ++s) {
-      const double d2 = (sorted_points_[s] - query).squaredNorm();
-      if (d2 <= r2) {
-        indices.push_back(sorted_[s]);
-        sqr_distances.push_back(d2);
-      }
-    }
-  });
+  };
+  if (sorted_points_.size() == sorted_.size())
+    scan([&](std::uint32_t s) -> const Eigen::Vector3d& { return sorted_points_[s]; });
+  else // no sorted copy: through the index
+    scan([&](std::uint32_t s) -> const Eigen::Vector3d& {
+      return (*pts_)[static_cast<std::size_t>(sorted_[s])];
+    });
 }
 
 void
