@@ -20,8 +20,6 @@ namespace
 // Candidates within this fraction of h from an accepted branch, but stepped over by the
 // trace, lie on that branch: they are absorbed rather than left to form a parallel copy.
 constexpr double kAbsorbRatio = 0.5;
-// Cell of the grid for the k-nearest queries, as a ratio of h.
-constexpr double kNearestCellRatio = 0.125;
 } // namespace
 
 int
@@ -34,8 +32,11 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   if (members.empty())
     return 0;
 
+  // The moving samples (the others as NaN, never returned), indexed twice: cells of h for
+  // the radius queries, finer cells for the k-nearest ones.
+  const Points moving = s.positionsWhere([&](std::size_t i) { return s.isMoving(i); });
   UniformGrid grid;
-  grid.build(s.positionsWhere([&](std::size_t i) { return s.isMoving(i); }), h);
+  grid.buildView(moving, h);
 
   // Section 4.2: sigma of the non-branch samples, among themselves.
   // Each sample's PCA is independent of the others': threads change nothing. Late stages
@@ -64,8 +65,7 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   // a grid of finer cells finds them (exactly, the same answer) without scanning all of
   // the thousands of samples within h.
   UniformGrid nearest_grid;
-  nearest_grid.build(s.positionsWhere([&](std::size_t i) { return s.isMoving(i); }),
-                     kNearestCellRatio * h);
+  nearest_grid.buildView(moving, kNearestCellRatio * h);
   const std::vector<double> smoothed =
       smoothSigma(sigma, members, s.x, nearest_grid, params.sigma_smoothing_k);
 

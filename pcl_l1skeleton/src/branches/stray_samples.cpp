@@ -33,10 +33,10 @@ removeStraySamples(SampleState& s, double h)
     outward[static_cast<std::size_t>(chain.back())] = dir(chain.back(), chain[chain.size() - 2]);
   }
 
-  // Fine cells: the test below needs only the nearest other sample, which in a contracted
-  // neighbourhood lies far inside h (a radius query would return thousands).
+  // Fine cells: the test below needs only the nearest other sample (a radius query of h
+  // would return thousands).
   UniformGrid all, branch;
-  all.build(s.positionsWhere([&](std::size_t i) { return !s.isRemoved(i); }), 0.125 * h);
+  all.build(s.positionsWhere([&](std::size_t i) { return !s.isRemoved(i); }), kNearestCellRatio * h);
   branch.build(s.positionsWhere([&](std::size_t i) { return s.label[i] == SampleLabel::Branch; }),
                0.5 * h);
   std::vector<int> idx;

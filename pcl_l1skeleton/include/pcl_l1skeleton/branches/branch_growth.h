@@ -10,6 +10,11 @@ namespace pcl
 {
 namespace l1skeleton
 {
+/** \brief Cell of the grids for nearest-sample queries among the samples at radius h, as a
+ *  ratio of h: once samples have contracted, thousands lie within h and the nearest few far
+ *  inside it, so cells of h would make every such query scan all of them. */
+constexpr double kNearestCellRatio = 0.125;
+
 /** \brief Branch detection after the contraction at radius h (Section 4.2): sigma of every
  *  moving sample by PCA over the moving samples within h, smoothed over the K nearest,
  *  candidates above the branch threshold, traced into branches. Traced samples become
