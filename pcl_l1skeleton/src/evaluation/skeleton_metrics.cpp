@@ -272,22 +272,26 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
   // where p lies in several tubes (joints), that of the thickest one, with each tube's
   // radius scaled by `scale` for the containment test. Inside a thick tube the shape is
   // that thick, and its medial axis leaves the axis of a thinner tube that enters it (an
-  // arm in a torso): the tolerance there is the thick tube's.
+  // arm in a torso): the tolerance there is the thick tube's. Both scales from one query:
+  // first = scale 1 (centring, junctions), second = scale `scale` (tolerance).
   std::vector<SegmentGrid::Hit> hits;
-  const auto local_radius = [&](const Eigen::Vector3d& p, const SegmentGrid::Hit& nearest,
-                                double scale) {
-    double radius =
+  const auto local_radii = [&](const Eigen::Vector3d& p, const SegmentGrid::Hit& nearest,
+                               double scale) {
+    const double own =
         nearest.segment < 0 ? 0.0 : truth_segments.radiusAt(nearest.segment, nearest.t);
-    truth_grid.within(p, scale * max_truth_radius, hits);
+    std::pair<double, double> radii(own, own);
+    truth_grid.within(p, std::max(1.0, scale) * max_truth_radius, hits);
     for (const SegmentGrid::Hit& hit : hits) {
       const double r = truth_segments.radiusAt(hit.segment, hit.t);
+      if (hit.sqr_distance <= r * r)
+        radii.first = std::max(radii.first, r);
       if (hit.sqr_distance <= scale * scale * r * r)
-        radius = std::max(radius, r);
+        radii.second = std::max(radii.second, r);
     }
-    return radius;
+    return radii;
   };
   const auto truth_radius_near = [&](const Eigen::Vector3d& p, int) {
-    return local_radius(p, truth_grid.nearest(p), 1.0);
+    return local_radii(p, truth_grid.nearest(p), 1.0).first;
   };
   const GraphCounts counts = graphCounts(skeleton, skeleton_edges, truth_radius_near);
   const GraphCounts truth_counts = graphCounts(
@@ -327,7 +331,7 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
   forEachSample(truth_segments, spacing,
                 [&](int segment, double t, const Eigen::Vector3d& p, double weight) {
                   const SegmentGrid::Hit self{segment, t, 0.0};
-                  const double tolerance = factor * local_radius(p, self, factor);
+                  const double tolerance = factor * local_radii(p, self, factor).second;
                   const SegmentGrid::Hit hit = skeleton_grid.nearest(p);
                   if (hit.segment >= 0 && hit.sqr_distance <= tolerance * tolerance)
                     covered += weight;
@@ -342,8 +346,8 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
                     centring.emplace_back(std::numeric_limits<double>::infinity(), weight);
                     return;
                   }
-                  const double radius = local_radius(p, hit, 1.0);
-                  const double tolerance = factor * local_radius(p, hit, factor);
+                  const auto [radius, tolerance_radius] = local_radii(p, hit, factor);
+                  const double tolerance = factor * tolerance_radius;
                   if (hit.sqr_distance <= tolerance * tolerance)
                     precise += weight;
                   const double distance = std::sqrt(hit.sqr_distance);
