@@ -98,20 +98,12 @@ sumLanes(V8f v)
   return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
 }
 
-/** The n <= 8 entries from p, padded with pad. */
-inline V8f
-loadTail(const float* p, std::ptrdiff_t n, float pad)
+/** The n <= 8 entries from p, padded with pad (float or int lanes). */
+template <typename T>
+inline auto
+loadTail(const T* p, std::ptrdiff_t n, T pad)
 {
-  float lane[kLanes];
-  for (std::ptrdiff_t l = 0; l < kLanes; ++l)
-    lane[l] = l < n ? p[l] : pad;
-  return load8(lane);
-}
-
-inline V8i
-loadTail(const int* p, std::ptrdiff_t n, int pad)
-{
-  int lane[kLanes];
+  T lane[kLanes];
   for (std::ptrdiff_t l = 0; l < kLanes; ++l)
     lane[l] = l < n ? p[l] : pad;
   return load8(lane);
