@@ -16,6 +16,7 @@
 namespace
 {
 using pcl::SampleLabel;
+using pcl::l1skeleton::branchEndDirection;
 using pcl::l1skeleton::collapseBridgesIntoJoints;
 using pcl::l1skeleton::Points;
 using pcl::l1skeleton::removeStraySamples;
@@ -227,6 +228,54 @@ TEST(StraySamples, IsolatedAndBesideABranchGoAheadOfAnEndStays)
     EXPECT_EQ(s.label[i], SampleLabel::NonBranch) << i;
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_EQ(s.label[i], SampleLabel::Branch);
+}
+
+TEST(BranchEnds, OutwardDirectionOverASpan)
+{
+  // Along +x spaced 0.1 from x = 0 to x = 0.5, then a last step of 0.01 that turns to +y.
+  SampleState s = withBranch({{0.501, 0.01, 0}}, {0, 0, 0}, 6);
+  s.label[6] = SampleLabel::Branch;
+  s.links.link(5, 6);
+  s.branches.front().push_back(6);
+  const std::vector<int>& chain = s.branches.front();
+  const auto expect_from = [&](const Eigen::Vector3d& got, int end, int inner) {
+    const Eigen::Vector3d want = (s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)]).normalized();
+    EXPECT_NEAR((got - want).norm(), 0.0, 1e-15) << got.transpose() << " vs " << want.transpose();
+  };
+  // Span 0: the last step alone, which points mostly along +y.
+  expect_from(branchEndDirection(s, chain, false, 0.0), 6, 5);
+  // Span 0.25: the first sample at least 0.25 from the end is x = 0.2 (x = 0.3 is 0.2012
+  // away): the direction is +x within 2 degrees.
+  const Eigen::Vector3d back = branchEndDirection(s, chain, false, 0.25);
+  expect_from(back, 6, 2);
+  EXPECT_GT(back.x(), std::cos(2.0 * kPi / 180.0));
+  // The front end looks the other way; a span longer than the chain reaches the far end.
+  expect_from(branchEndDirection(s, chain, true, 0.25), 0, 3);
+  expect_from(branchEndDirection(s, chain, true, 10.0), 0, 6);
+  // No direction from fewer than two samples, nor from coincident ones.
+  EXPECT_TRUE(branchEndDirection(s, {3}, true, 0.25).isZero());
+  SampleState same({{1, 1, 1}, {1, 1, 1}});
+  EXPECT_TRUE(branchEndDirection(same, {0, 1}, false, 0.25).isZero());
+}
+
+TEST(StraySamples, AheadOfAnEndWhoseLastStepTurns)
+{
+  // Crowded samples make traces take tiny steps in any direction: the branch of the test
+  // above, ending with a step of 0.01 towards +y. Sample 7 lies straight ahead along +x,
+  // 0.2 from the end; by the last step alone it would be beside the end (87 degrees off).
+  SampleState s = withBranch({{0.501, 0.01, 0}, {0.7, 0.0, 0.0}}, {0, 0, 0}, 6);
+  s.label[6] = SampleLabel::Branch;
+  s.links.link(5, 6);
+  s.branches.front().push_back(6);
+  EXPECT_EQ(removeStraySamples(s, 0.5), 0);
+  EXPECT_EQ(s.label[7], SampleLabel::NonBranch);
+  // One beside the end at that distance still goes.
+  SampleState t = withBranch({{0.501, 0.01, 0}, {0.501, 0.21, 0.0}}, {0, 0, 0}, 6);
+  t.label[6] = SampleLabel::Branch;
+  t.links.link(5, 6);
+  t.branches.front().push_back(6);
+  EXPECT_EQ(removeStraySamples(t, 0.5), 1);
+  EXPECT_EQ(t.label[7], SampleLabel::Removed);
 }
 
 TEST(StraySamples, BridgesAndBranchSamplesAreNeverRemoved)

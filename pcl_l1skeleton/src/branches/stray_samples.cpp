@@ -15,6 +15,10 @@ namespace
 // A sample is "along" a branch end when the angle between the end's outward direction and
 // the end-to-sample vector is below 45 degrees.
 const double kAheadCosine = std::sqrt(0.5);
+// A non-branch sample within this fraction of h from a branch sample is beside that branch
+// unless it is ahead of an end; the outward direction of an end is taken over the same
+// span, so that it is a direction at the scale of the test.
+constexpr double kBesideRatio = 0.5;
 } // namespace
 
 int
@@ -25,12 +29,8 @@ removeStraySamples(SampleState& s, double h)
   for (const auto& chain : s.branches) {
     if (chain.size() < 2)
       continue;
-    const auto dir = [&](int end, int inner) {
-      const Eigen::Vector3d d = s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)];
-      return d.norm() > 0.0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
-    };
-    outward[static_cast<std::size_t>(chain.front())] = dir(chain.front(), chain[1]);
-    outward[static_cast<std::size_t>(chain.back())] = dir(chain.back(), chain[chain.size() - 2]);
+    outward[static_cast<std::size_t>(chain.front())] = branchEndDirection(s, chain, true, kBesideRatio * h);
+    outward[static_cast<std::size_t>(chain.back())] = branchEndDirection(s, chain, false, kBesideRatio * h);
   }
 
   // Fine cells: the test below needs only the nearest other sample (a radius query of h
@@ -52,7 +52,7 @@ removeStraySamples(SampleState& s, double h)
       continue;
     }
     branch.nearestKSearch(s.x[i], 1, idx, d2);
-    if (idx.empty() || d2[0] > 0.25 * h * h)
+    if (idx.empty() || d2[0] > kBesideRatio * kBesideRatio * h * h)
       continue;
     const auto p = static_cast<std::size_t>(idx[0]);
     const Eigen::Vector3d offset = s.x[i] - s.x[p];

@@ -15,6 +15,16 @@ namespace l1skeleton
  *  inside it, so cells of h would make every such query scan all of them. */
 constexpr double kNearestCellRatio = 0.125;
 
+/** \brief Outward unit direction of a traced chain at its front (or back) end: from the
+ *  first chain sample at least span away from the end towards the end, or from the far end
+ *  when no sample is that far; zero for a chain of fewer than two samples or of coincident
+ *  samples. The last step alone is no direction once samples crowd: a large cloud gives
+ *  thousands of samples within h, and a trace through them takes steps of a tiny fraction
+ *  of h in any direction.
+ */
+Eigen::Vector3d
+branchEndDirection(const SampleState& samples, const std::vector<int>& chain, bool front, double span);
+
 /** \brief Branch detection after the contraction at radius h (Section 4.2): sigma of every
  *  moving sample by PCA over the moving samples within h, smoothed over the K nearest,
  *  candidates above the branch threshold, traced into branches. Traced samples become
@@ -41,7 +51,9 @@ collapseBridgesIntoJoints(SampleState& samples, double joint_radius, double h);
 
 /** \brief Clean-up (Section 4.2, rule ii): a non-branch sample with no other sample within h
  *  is removed, and so is one within h/2 of a branch sample but not ahead of it (beside a
- *  branch, or near a branch's interior), which would only duplicate that branch.
+ *  branch, or near a branch's interior), which would only duplicate that branch. "Ahead"
+ *  is within 45 degrees of the end's outward direction over a span of h/2
+ *  (branchEndDirection), the scale of the test itself.
  * \return the number of samples removed */
 int
 removeStraySamples(SampleState& samples, double h);
