@@ -5,6 +5,7 @@
 #include <pcl_l1skeleton/branches/branch_growth.h>
 #include <pcl_l1skeleton/branches/branch_tracing.h>
 #include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/common/sample_subset.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
 
@@ -20,6 +21,8 @@ namespace
 // Candidates within this fraction of h from an accepted branch, but stepped over by the
 // trace, lie on that branch: they are absorbed rather than left to form a parallel copy.
 constexpr double kAbsorbRatio = 0.5;
+// Moving samples whose neighbourhood sizes estimate the stride of the PCA's subset.
+constexpr std::size_t kStrideProbes = 64;
 } // namespace
 
 int
@@ -38,6 +41,28 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   UniformGrid grid;
   grid.buildView(moving, h);
 
+  // The PCA reads a subset of the moving samples where their neighbourhoods are crowded
+  // (kTargetSampleNeighbors): from a million points, tens of thousands of samples contract
+  // onto the skeleton and each has thousands within h. The stride comes from a fixed set
+  // of probes, so it does not depend on the threads either.
+  const std::size_t probe_step = std::max<std::size_t>(1, members.size() / kStrideProbes);
+  std::vector<int> probe_idx;
+  std::vector<double> probe_d2;
+  double probed = 0.0;
+  std::size_t probes = 0;
+  for (std::size_t m = 0; m < members.size(); m += probe_step, ++probes) {
+    grid.radiusSearch(s.x[static_cast<std::size_t>(members[m])], h, probe_idx, probe_d2);
+    probed += static_cast<double>(probe_idx.size()) - 1.0; // less the probe itself
+  }
+  const std::size_t stride = subsetStride(probed / static_cast<double>(probes));
+  Points subset_positions;
+  UniformGrid subset;
+  if (stride > 1) {
+    subset_positions = s.positionsWhere([&](std::size_t i) { return s.isMoving(i) && indexRank(static_cast<int>(i)) % stride == 0; });
+    subset.buildView(subset_positions, h);
+  }
+  const UniformGrid& pca_grid = stride > 1 ? subset : grid;
+
   // Section 4.2: sigma of the non-branch samples, among themselves.
   // Each sample's PCA is independent of the others': threads change nothing. Late stages
   // have thousands of contracted samples within h, so this loop is worth the threads.
@@ -54,7 +79,7 @@ detectBranches(SampleState& s, double h, const Parameters& params)
     for (std::ptrdiff_t m = 0; m < num_members; ++m) {
       const int i = members[static_cast<std::size_t>(m)];
       const auto ui = static_cast<std::size_t>(i);
-      grid.radiusSearch(s.x[ui], h, idx, d2);
+      pca_grid.radiusSearch(s.x[ui], h, idx, d2);
       idx.erase(std::remove(idx.begin(), idx.end(), i), idx.end());
       const Directionality d = computeDirectionality(s.x[ui], s.x, idx, h);
       sigma[ui] = d.sigma;

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/common/sample_subset.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
@@ -26,14 +27,6 @@ constexpr double kNeighborMargin = 0.08;
 constexpr double kInputCellRatio = 0.25;
 // Cells of the sample grid, rebuilt every iteration (the samples move).
 constexpr double kSampleCellRatio = 0.5;
-// The repulsion and the PCA of Eq. (2) are weighted means over the samples within h, and
-// contracted samples crowd onto the skeleton: with 5% of a large cloud, a neighbourhood
-// holds many hundreds of them. When the neighbourhoods of the last iteration held on
-// average at least twice this many, only every 2^k-th sample (by index; the samples are a
-// random draw) takes part, with 2^k the largest power of two that keeps this many: the
-// same estimate of those means, as PointLevels gives for the input, at a fraction of the
-// cost.
-constexpr double kTargetSampleNeighbors = 150.0;
 
 struct InputRuns
 {
@@ -118,9 +111,7 @@ contractAtRadius(const Points& points,
     }
     // The stride of the next iteration, from the full neighbourhood size this one implies.
     const double full = neighbors / static_cast<double>(moving.size()) * static_cast<double>(stride);
-    stride = 1;
-    while (full / static_cast<double>(2 * stride) >= kTargetSampleNeighbors)
-      stride *= 2;
+    stride = subsetStride(full);
     if (on_iteration)
       on_iteration(iteration);
     if (total / static_cast<double>(moving.size()) < params.convergence_tolerance * h)

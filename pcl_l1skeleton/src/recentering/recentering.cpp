@@ -1,6 +1,7 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
+#include <pcl_l1skeleton/common/sample_subset.h>
 #include <pcl_l1skeleton/recentering/ellipse_fit.h>
 #include <pcl_l1skeleton/recentering/recentering.h>
 
@@ -58,15 +59,6 @@ circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& cen
   return std::sqrt(sum / static_cast<double>(points.size()));
 }
 
-/** A fixed pseudo-random rank of a point index (splitmix64's finaliser). */
-std::uint64_t
-indexRank(int index)
-{
-  std::uint64_t z = static_cast<std::uint64_t>(static_cast<std::uint32_t>(index)) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 } // namespace
 
 void
