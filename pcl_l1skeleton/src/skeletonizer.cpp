@@ -294,7 +294,7 @@ skeletonize(const Points& q,
   pruneShortSpurs(g, scales, kSpurFactor);
   g = compact(g, scales);
   report("junctions merged, spurs pruned");
-  connectComponents(g, scales, inside);
+  connectComponents(g, scales, inside, kShortCycleFactor);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");

@@ -33,10 +33,14 @@ int
 mergeCloseJunctions(Graph& graph, const NodeScales& scales);
 
 /** \brief Join separate components by their shortest gaps (Kruskal over node pairs closer
- *  than twice the larger h), where the joining edge stays inside the shape.
+ *  than twice the larger h), where the joining edge stays inside the shape. Then close the
+ *  gaps of the same kind left between two free ends (degree 1) of pieces that the joins
+ *  connected, where the path between the ends is longer than loop_factor times their
+ *  scale max(radius, h/2): a hole of the shape (a ring traced in pieces), the rule of
+ *  spanningSkeleton.
  * \return the number of edges added */
 int
-connectComponents(Graph& graph, const NodeScales& scales, const InsideTest& inside);
+connectComponents(Graph& graph, const NodeScales& scales, const InsideTest& inside, double loop_factor);
 
 /** \brief Drop components with fewer than min_nodes nodes, unless it is the only one.
  * \return the number of components dropped */

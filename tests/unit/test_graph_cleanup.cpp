@@ -1,0 +1,172 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * connectComponents on graphs laid by hand inside scanned tubes: pieces are joined by their
+ * shortest gaps inside the shape, a ring traced in pieces gets its last gap closed too,
+ * and pieces meeting at a junction are joined without a knot.
+ */
+#include <pcl_l1skeleton/common/grid_search.h>
+#include <pcl_l1skeleton/graph/graph_cleanup.h>
+#include <pcl_l1skeleton/graph/inside_test.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+
+#include "unit/unit_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+using pcl::l1skeleton::connectComponents;
+using pcl::l1skeleton::connectedComponents;
+using pcl::l1skeleton::Edge;
+using pcl::l1skeleton::GridSearch;
+using pcl::l1skeleton::Graph;
+using pcl::l1skeleton::independentLoops;
+using pcl::l1skeleton::InsideTest;
+using pcl::l1skeleton::NodeScales;
+using pcl::l1skeleton::Points;
+using unit::kPi;
+
+constexpr double kTube = 0.2;
+
+// Uniform random points on the surface of a torus of major radius 1 and tube radius kTube.
+Points
+torusSurface(int count, std::uint64_t seed)
+{
+  unit::Random rng(seed);
+  Points q;
+  while (static_cast<int>(q.size()) < count) {
+    const double u = 2.0 * kPi * rng.uniform(), v = 2.0 * kPi * rng.uniform();
+    // Area element (1 + r cos v): rejection keeps the density uniform.
+    if (rng.uniform() * (1.0 + kTube) > 1.0 + kTube * std::cos(v))
+      continue;
+    q.emplace_back((1.0 + kTube * std::cos(v)) * std::cos(u), (1.0 + kTube * std::cos(v)) * std::sin(u),
+                   kTube * std::sin(v));
+  }
+  return q;
+}
+
+// Points on the side of a cylinder of radius kTube around the segment a-b.
+void
+addTube(Points& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count, unit::Random& rng)
+{
+  const Eigen::Vector3d axis = (b - a).normalized();
+  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+  for (int i = 0; i < count; ++i) {
+    const double t = rng.uniform(), phi = 2.0 * kPi * rng.uniform();
+    q.push_back(a + t * (b - a) + kTube * (std::cos(phi) * u + std::sin(phi) * v));
+  }
+}
+
+// A chain of nodes from a to b (both included), `count` nodes, appended to g.
+void
+addChain(Graph& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count)
+{
+  const int first = static_cast<int>(g.nodes.size());
+  for (int i = 0; i < count; ++i)
+    g.nodes.push_back(a + (b - a) * (static_cast<double>(i) / (count - 1)));
+  for (int i = first + 1; i < first + count; ++i)
+    g.edges.push_back({i - 1, i});
+}
+
+NodeScales
+uniformScales(const Graph& g, double h)
+{
+  NodeScales s;
+  s.radius.assign(g.nodes.size(), kTube);
+  s.h.assign(g.nodes.size(), h);
+  return s;
+}
+
+// The torus centerline at 5-degree steps, with nodes 0-1, 24-25 and 48-49 left out: three
+// arcs of 22 nodes, separated by gaps of 15 degrees (0.26).
+Graph
+ringInThreePieces()
+{
+  Graph g;
+  for (int piece = 0; piece < 3; ++piece) {
+    const int first = static_cast<int>(g.nodes.size());
+    for (int k = 2; k < 24; ++k) {
+      const double a = (24 * piece + k) * 5.0 * kPi / 180.0;
+      g.nodes.emplace_back(std::cos(a), std::sin(a), 0.0);
+    }
+    for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
+      g.edges.push_back({i - 1, i});
+  }
+  return g;
+}
+
+TEST(ConnectComponents, ARingTracedInPiecesGetsItsLoopBack)
+{
+  const Points q = torusSurface(20000, 7);
+  const GridSearch search(q, 0.05);
+  const InsideTest inside(search);
+  Graph g = ringInThreePieces();
+  std::vector<int> component;
+  ASSERT_EQ(connectedComponents(g, component), 3);
+  // Two joins make one arc; the third gap lies between two ends of that arc, and the path
+  // between them round the ring (6 - 0.26) is longer than 6 * max(0.2, 0.3 / 2) = 1.2.
+  EXPECT_EQ(connectComponents(g, uniformScales(g, 0.3), inside, 6.0), 3);
+  EXPECT_EQ(connectedComponents(g, component), 1);
+  EXPECT_EQ(independentLoops(g), 1);
+  EXPECT_EQ(g.edges.size(), g.nodes.size());
+  for (const int d : pcl::l1skeleton::nodeDegrees(g))
+    EXPECT_EQ(d, 2);
+}
+
+TEST(ConnectComponents, AGapIsNotClosedWhenTheWayRoundIsShort)
+{
+  // The same ring, but with a loop bound beyond its circumference: only the joins.
+  const Points q = torusSurface(20000, 7);
+  const GridSearch search(q, 0.05);
+  const InsideTest inside(search);
+  Graph g = ringInThreePieces();
+  EXPECT_EQ(connectComponents(g, uniformScales(g, 0.3), inside, 40.0), 2);
+  std::vector<int> component;
+  EXPECT_EQ(connectedComponents(g, component), 1);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(ConnectComponents, PiecesAtAJunctionJoinWithoutAKnot)
+{
+  // A Y of tubes from the origin; each arm's nodes stop 0.15 short of the joint, so the
+  // three ends there are 0.26 apart, pairwise, and all within reach.
+  unit::Random rng(11);
+  Points q;
+  const std::vector<Eigen::Vector3d> tips = {{0, 1.5, 0}, {1.3, -0.75, 0}, {-1.3, -0.75, 0}};
+  for (const auto& tip : tips)
+    addTube(q, Eigen::Vector3d::Zero(), tip, 6000, rng);
+  const GridSearch search(q, 0.05);
+  const InsideTest inside(search);
+  Graph g;
+  for (const auto& tip : tips)
+    addChain(g, 0.15 * tip.normalized(), tip, 12);
+  std::vector<int> component;
+  ASSERT_EQ(connectedComponents(g, component), 3);
+  EXPECT_EQ(connectComponents(g, uniformScales(g, 0.3), inside, 6.0), 2);
+  EXPECT_EQ(connectedComponents(g, component), 1);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(ConnectComponents, NoJoinAcrossEmptySpace)
+{
+  // Two parallel tubes 1.0 apart (0.6 of air between their surfaces), within the reach of
+  // 2h = 1.2, but a segment between them leaves the shape.
+  unit::Random rng(5);
+  Points q;
+  addTube(q, {0, 0, 0}, {2, 0, 0}, 8000, rng);
+  addTube(q, {0, 1, 0}, {2, 1, 0}, 8000, rng);
+  const GridSearch search(q, 0.05);
+  const InsideTest inside(search);
+  Graph g;
+  addChain(g, {0, 0, 0}, {2, 0, 0}, 11);
+  addChain(g, {0, 1, 0}, {2, 1, 0}, 11);
+  EXPECT_EQ(connectComponents(g, uniformScales(g, 0.6), inside, 6.0), 0);
+  std::vector<int> component;
+  EXPECT_EQ(connectedComponents(g, component), 2);
+}
+
+} // namespace
