@@ -47,6 +47,20 @@ withBranch(const Points& others, const Eigen::Vector3d& start, int count, double
   return s;
 }
 
+// withBranch's chain 0..5 along +x, then a last step of 0.01 that turns to +y (sample 6,
+// at (0.501, 0.01, 0)), as traces through crowded samples take; `others` follow from 7.
+SampleState
+withTurningEnd(const Points& others)
+{
+  Points extra = {{0.501, 0.01, 0}};
+  extra.insert(extra.end(), others.begin(), others.end());
+  SampleState s = withBranch(extra, {0, 0, 0}, 6);
+  s.label[6] = SampleLabel::Branch;
+  s.links.link(5, 6);
+  s.branches.front().push_back(6);
+  return s;
+}
+
 TEST(BridgePoints, NearestSampleAheadOfEachEnd)
 {
   // Branch 0..5 from x = 0 to x = 0.5. Ahead of the back end (x = 0.5): 6 and 7; behind
@@ -232,11 +246,7 @@ TEST(StraySamples, IsolatedAndBesideABranchGoAheadOfAnEndStays)
 
 TEST(BranchEnds, OutwardDirectionOverASpan)
 {
-  // Along +x spaced 0.1 from x = 0 to x = 0.5, then a last step of 0.01 that turns to +y.
-  SampleState s = withBranch({{0.501, 0.01, 0}}, {0, 0, 0}, 6);
-  s.label[6] = SampleLabel::Branch;
-  s.links.link(5, 6);
-  s.branches.front().push_back(6);
+  SampleState s = withTurningEnd({});
   const std::vector<int>& chain = s.branches.front();
   const auto expect_from = [&](const Eigen::Vector3d& got, int end, int inner) {
     const Eigen::Vector3d want = (s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)]).normalized();
@@ -263,17 +273,11 @@ TEST(StraySamples, AheadOfAnEndWhoseLastStepTurns)
   // Crowded samples make traces take tiny steps in any direction: the branch of the test
   // above, ending with a step of 0.01 towards +y. Sample 7 lies straight ahead along +x,
   // 0.2 from the end; by the last step alone it would be beside the end (87 degrees off).
-  SampleState s = withBranch({{0.501, 0.01, 0}, {0.7, 0.0, 0.0}}, {0, 0, 0}, 6);
-  s.label[6] = SampleLabel::Branch;
-  s.links.link(5, 6);
-  s.branches.front().push_back(6);
+  SampleState s = withTurningEnd({{0.7, 0.0, 0.0}});
   EXPECT_EQ(removeStraySamples(s, 0.5), 0);
   EXPECT_EQ(s.label[7], SampleLabel::NonBranch);
   // One beside the end at that distance still goes.
-  SampleState t = withBranch({{0.501, 0.01, 0}, {0.501, 0.21, 0.0}}, {0, 0, 0}, 6);
-  t.label[6] = SampleLabel::Branch;
-  t.links.link(5, 6);
-  t.branches.front().push_back(6);
+  SampleState t = withTurningEnd({{0.501, 0.21, 0.0}});
   EXPECT_EQ(removeStraySamples(t, 0.5), 1);
   EXPECT_EQ(t.label[7], SampleLabel::Removed);
 }
