@@ -249,7 +249,8 @@ TEST(BranchEnds, OutwardDirectionOverASpan)
   SampleState s = withTurningEnd({});
   const std::vector<int>& chain = s.branches.front();
   const auto expect_from = [&](const Eigen::Vector3d& got, int end, int inner) {
-    const Eigen::Vector3d want = (s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)]).normalized();
+    const Eigen::Vector3d want =
+        (s.x[static_cast<std::size_t>(end)] - s.x[static_cast<std::size_t>(inner)]).normalized();
     EXPECT_NEAR((got - want).norm(), 0.0, 1e-15) << got.transpose() << " vs " << want.transpose();
   };
   // Span 0: the last step alone, which points mostly along +y.

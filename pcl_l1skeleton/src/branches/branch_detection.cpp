@@ -58,7 +58,8 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   Points subset_positions;
   UniformGrid subset;
   if (stride > 1) {
-    subset_positions = s.positionsWhere([&](std::size_t i) { return s.isMoving(i) && indexRank(static_cast<int>(i)) % stride == 0; });
+    subset_positions = s.positionsWhere(
+        [&](std::size_t i) { return s.isMoving(i) && indexRank(static_cast<int>(i)) % stride == 0; });
     subset.buildView(subset_positions, h);
   }
   const UniformGrid& pca_grid = stride > 1 ? subset : grid;
