@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <pcl/console/print.h>
@@ -188,7 +189,7 @@ skeletonize(const Points& q,
 
   // Section 4.3: density weights, computed once at h_d.
   auto t_phase = Clock::now();
-  const std::vector<double> weights =
+  std::vector<double> weights =
       p.density_weighting
           ? outlierSafeWeights(computeDensities(q, search, p.density_radius_ratio * h0, p.threads),
                                kDensityFloorRatio)
@@ -209,7 +210,7 @@ skeletonize(const Points& q,
 
   // Section 4.2: contraction with growing neighbourhoods, each stage on the coarsest
   // nested subset of Q that still fills a neighbourhood.
-  const PointLevels levels(q, weights, search, p.seed);
+  auto levels = std::make_unique<const PointLevels>(q, weights, search, p.seed);
   double h = h0;
   for (int stage = 0; stage < p.max_stages; ++stage) {
     h = h0 + stage * dh;
@@ -224,8 +225,8 @@ skeletonize(const Points& q,
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s.isMoving(i))
         moving_positions.push_back(s.x[i]);
-    const int level = levels.levelFor(moving_positions, h, kTargetNeighbors);
-    const int iterations = contractAtRadius(levels.points(level), levels.weights(level), s, h, p,
+    const int level = levels->levelFor(moving_positions, h, kTargetNeighbors);
+    const int iterations = contractAtRadius(levels->points(level), levels->weights(level), s, h, p,
                                             [&](int it) { notify(it, false); });
     result.times.contraction += seconds(t_phase);
     result.iterations += iterations;
@@ -249,6 +250,11 @@ skeletonize(const Points& q,
       break;
   }
   result.h_final = h;
+  // The nested subsets of Q (about one more copy of it) and the density weights serve the
+  // contraction only: freed here, they do not add to the graph phase's own per-point arrays,
+  // where a large cloud peaks.
+  levels.reset();
+  std::vector<double>().swap(weights);
 
   // The explicit graph: chains, bridges and joints, then the clean-up rules.
   t_phase = Clock::now();
