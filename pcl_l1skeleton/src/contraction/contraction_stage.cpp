@@ -72,7 +72,7 @@ contractAtRadius(const Points& points,
     const auto n = static_cast<std::ptrdiff_t>(moving.size());
 #pragma omp parallel num_threads(nthreads) if (n > 64)
     {
-      std::vector<UniformGrid::Run> sample_runs;
+      std::vector<UniformGrid::Run> sample_runs, scratch_runs;
 #pragma omp for schedule(dynamic, 16)
       for (std::ptrdiff_t m = 0; m < n; ++m) {
         const auto i = static_cast<std::size_t>(moving[static_cast<std::size_t>(m)]);
@@ -81,7 +81,12 @@ contractAtRadius(const Points& points,
         const double margin = kNeighborMargin * h;
         // A sliver of slack for the rounding of the stored coordinates.
         if (!((x - cache.anchor).norm() <= 0.99 * margin)) {
-          input.grid().radiusRuns(x, h + margin, cache.runs);
+          // Into a scratch list, then copied at its exact size: the lists of all moving
+          // samples are kept through the stage (50,000 lists of ~60 runs at 1M points), and
+          // one grown in place can hold up to twice what it needs. Refreshes are rare (a
+          // sample moves 0.08 h first), so the allocation costs little.
+          input.grid().radiusRuns(x, h + margin, scratch_runs);
+          cache.runs = std::vector<UniformGrid::Run>(scratch_runs.begin(), scratch_runs.end());
           cache.anchor = x;
         }
         const AttractionSums a = packedAttraction(input, cache.runs, x, h, params.attraction_weight);
