@@ -251,8 +251,7 @@ skeletonize(const Points& q,
   }
   result.h_final = h;
   // The nested subsets of Q (about one more copy of it) and the density weights serve the
-  // contraction only: freed here, they do not add to the graph phase's own per-point arrays,
-  // where a large cloud peaks.
+  // contraction only: freed here, they do not add to the graph phase's own per-point arrays.
   levels.reset();
   std::vector<double>().swap(weights);
 
@@ -288,7 +287,7 @@ skeletonize(const Points& q,
   // tracing leaves around a junction: the scale of a node is max(radius, h/2).
   std::vector<double> hole_scale(g.nodes.size());
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
-    hole_scale[v] = std::max(scales.radius[v], 0.5 * scales.h[v]);
+    hole_scale[v] = holeScale(scales, v);
   g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor);
   const auto report = [&](const char* step) {
     std::vector<int> comp;

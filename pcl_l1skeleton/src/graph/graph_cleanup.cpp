@@ -191,16 +191,14 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
   // rule of spanningSkeleton): the path the other way round is longer than loop_factor
   // times the larger scale of the two ends, max(radius, h/2).
   if (!closing.empty()) {
-    const auto hole_scale = [&](int v) {
-      return std::max(scales.radius[static_cast<std::size_t>(v)], 0.5 * scales.h[static_cast<std::size_t>(v)]);
-    };
     std::vector<std::vector<int>> adj = adjacency(g);
     for (const std::size_t k : closing) {
       const auto [d, a, b] = pairs[k];
       (void)d;
       if (degree[static_cast<std::size_t>(a)] != 1 || degree[static_cast<std::size_t>(b)] != 1)
         continue;
-      const double bound = loop_factor * std::max(hole_scale(a), hole_scale(b));
+      const double bound = loop_factor * std::max(holeScale(scales, static_cast<std::size_t>(a)),
+                                                  holeScale(scales, static_cast<std::size_t>(b)));
       if (boundedPathLength(g.nodes, adj, a, b, bound, false) <= bound || !inside_gap(a, b))
         continue;
       g.edges.push_back({a, b});

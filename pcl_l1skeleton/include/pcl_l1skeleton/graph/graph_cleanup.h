@@ -6,6 +6,8 @@
 #include <pcl_l1skeleton/common/point_types.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace pcl
@@ -18,6 +20,15 @@ struct NodeScales
   std::vector<double> radius; //!< local radius of the shape at the node (InsideTest)
   std::vector<double> h;      //!< neighbourhood radius at which the node was frozen
 };
+
+/** \brief The size below which holes are not resolved at node v: the larger of its local
+ *  radius and half the neighbourhood radius h at which it formed (a hole smaller than the
+ *  neighbourhood it formed in cannot be told from the gap tracing leaves at a junction). */
+inline double
+holeScale(const NodeScales& scales, std::size_t v)
+{
+  return std::max(scales.radius[v], 0.5 * scales.h[v]);
+}
 
 /** \brief Remove spurs: branches from a junction to a free end shorter than factor times
  *  the junction's local radius, or than half the radius h at which its tip formed
