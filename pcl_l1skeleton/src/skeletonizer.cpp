@@ -8,6 +8,7 @@
 #include <pcl_l1skeleton/contraction/density_weights.h>
 #include <pcl_l1skeleton/contraction/point_levels.h>
 #include <pcl_l1skeleton/graph/branch_resampling.h>
+#include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
 #include <pcl_l1skeleton/graph/junction_refinement.h>
@@ -300,6 +301,9 @@ skeletonize(const Points& q,
   g = compact(g, scales);
   report("junctions merged, spurs pruned");
   connectComponents(g, scales, inside, kShortCycleFactor);
+  // What is still apart may be apart only in the data: pieces of one branch on either side
+  // of what the scanner did not see.
+  joinFacingEnds(g, scales);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");

@@ -24,16 +24,6 @@ edgeLength(const Graph& g, int a, int b)
   return (g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(b)]).norm();
 }
 
-int
-findRoot(std::vector<int>& parent, int a)
-{
-  while (parent[static_cast<std::size_t>(a)] != a) {
-    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    a = parent[static_cast<std::size_t>(a)];
-  }
-  return a;
-}
-
 double
 chainLength(const Graph& g, const std::vector<int>& chain)
 {
@@ -170,8 +160,8 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [d, a, b] = pairs[k];
     (void)d;
-    const int ra = findRoot(parent, component[static_cast<std::size_t>(a)]);
-    const int rb = findRoot(parent, component[static_cast<std::size_t>(b)]);
+    const int ra = unionFindRoot(parent, component[static_cast<std::size_t>(a)]);
+    const int rb = unionFindRoot(parent, component[static_cast<std::size_t>(b)]);
     if (ra == rb) {
       if (degree[static_cast<std::size_t>(a)] == 1 && degree[static_cast<std::size_t>(b)] == 1)
         closing.push_back(k);

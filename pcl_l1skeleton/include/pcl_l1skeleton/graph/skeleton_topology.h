@@ -26,6 +26,18 @@ adjacency(const Graph& graph);
 int
 connectedComponents(const Graph& graph, std::vector<int>& component);
 
+/** \brief Root of a in a union-find forest (parent[r] == r at a root), halving the path on
+ *  the way. */
+inline int
+unionFindRoot(std::vector<int>& parent, int a)
+{
+  while (parent[static_cast<std::size_t>(a)] != a) {
+    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+    a = parent[static_cast<std::size_t>(a)];
+  }
+  return a;
+}
+
 /** \brief Independent loops (cycle rank) E - V + C. */
 int
 independentLoops(const Graph& graph);

@@ -1,0 +1,48 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/graph/graph_cleanup.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief Outward direction of the branch at a free end a (a node of degree 1): from the
+ *  first node at least span from a along the branch (or the last node before a junction or
+ *  another end) to a. Over a span rather than the last edge, as branchEndDirection does for
+ *  the samples, because the last node of a traced branch often hooks sideways.
+ * \param[in] adjacency the graph's adjacency lists
+ * \return a unit vector, or zero when a has no edge or its branch has no length */
+Eigen::Vector3d
+freeEndDirection(const Graph& graph,
+                 const std::vector<std::vector<int>>& adjacency,
+                 int a,
+                 double span);
+
+/** \brief Join the separate components of a skeleton across gaps in the data (what a
+ *  scanner leaves behind an occluding part): two free ends of different components are
+ *  joined when they are closer than twice the larger h at which they formed (the reach of
+ *  connectComponents) and face each other: the segment between them is within 70 degrees
+ *  of both ends' outward directions (freeEndDirection over max(radius, h/2)).
+ *
+ * connectComponents joins only where the joining segment stays inside the shape, which a
+ * gap in the data is not. Facing ends tell such a gap from the space between two parts of
+ * a shape: two parallel tubes end side by side, pointing the same way, and the arms of a
+ * star point away from each other. The 70 degrees let a gap on a curved branch through:
+ * on an arc the chord turns from each end's tangent by half the arc's angle, and the end
+ * direction, taken over a span, turns the other way.
+ *
+ * Each end takes at most one join; the shortest pairs go first, and a pair whose
+ * components were joined already is skipped (no loop is made). A graph of one component
+ * is left as it is.
+ * \return the number of edges added */
+int
+joinFacingEnds(Graph& graph, const NodeScales& scales);
+
+} // namespace l1skeleton
+} // namespace pcl

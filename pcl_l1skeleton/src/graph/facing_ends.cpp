@@ -1,0 +1,105 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/graph/facing_ends.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+namespace
+{
+// cos(70 degrees): the largest angle between the gap and either end's outward direction.
+constexpr double kMinFacingCos = 0.342;
+// Reach of a join, in units of the larger h of the two ends (that of connectComponents).
+constexpr double kReachFactor = 2.0;
+
+} // namespace
+
+Eigen::Vector3d
+freeEndDirection(const Graph& g, const std::vector<std::vector<int>>& adj, int a, double span)
+{
+  int previous = -1, current = a;
+  double walked = 0.0;
+  while (walked < span) {
+    const auto& next_nodes = adj[static_cast<std::size_t>(current)];
+    // Walk on through nodes of degree 2 only: at a junction or another end the branch stops.
+    if (current != a && next_nodes.size() != 2)
+      break;
+    int next = -1;
+    for (const int w : next_nodes)
+      if (w != previous) {
+        next = w;
+        break;
+      }
+    if (next < 0)
+      break;
+    walked += (g.nodes[static_cast<std::size_t>(next)] - g.nodes[static_cast<std::size_t>(current)]).norm();
+    previous = current;
+    current = next;
+  }
+  const Eigen::Vector3d d = g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(current)];
+  const double length = d.norm();
+  return length > 0.0 ? Eigen::Vector3d(d / length) : Eigen::Vector3d::Zero();
+}
+
+int
+joinFacingEnds(Graph& g, const NodeScales& scales)
+{
+  std::vector<int> component;
+  const int count = connectedComponents(g, component);
+  if (count <= 1)
+    return 0;
+  const std::vector<std::vector<int>> adj = adjacency(g);
+  std::vector<int> ends;
+  std::vector<Eigen::Vector3d> outward;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    if (adj[v].size() == 1) {
+      ends.push_back(static_cast<int>(v));
+      outward.push_back(freeEndDirection(g, adj, static_cast<int>(v), holeScale(scales, v)));
+    }
+  // Free ends are few (a handful per branch): all pairs are cheap.
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    for (std::size_t j = i + 1; j < ends.size(); ++j) {
+      const auto a = static_cast<std::size_t>(ends[i]), b = static_cast<std::size_t>(ends[j]);
+      if (component[a] == component[b])
+        continue;
+      const Eigen::Vector3d gap = g.nodes[b] - g.nodes[a];
+      const double d = gap.norm();
+      const double reach = kReachFactor * std::max(scales.h[a], scales.h[b]);
+      if (!(d > 0.0) || d > reach)
+        continue;
+      if (outward[i].dot(gap) < kMinFacingCos * d || -outward[j].dot(gap) < kMinFacingCos * d)
+        continue;
+      pairs.emplace_back(d, ends[i], ends[j]);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> parent(static_cast<std::size_t>(count));
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> joined(g.nodes.size(), 0);
+  int added = 0;
+  for (const auto& [d, a, b] : pairs) {
+    (void)d;
+    if (joined[static_cast<std::size_t>(a)] || joined[static_cast<std::size_t>(b)])
+      continue;
+    const int ra = unionFindRoot(parent, component[static_cast<std::size_t>(a)]);
+    const int rb = unionFindRoot(parent, component[static_cast<std::size_t>(b)]);
+    if (ra == rb)
+      continue;
+    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    g.edges.push_back({a, b});
+    joined[static_cast<std::size_t>(a)] = joined[static_cast<std::size_t>(b)] = 1;
+    ++added;
+  }
+  normalizeEdges(g);
+  return added;
+}
+
+} // namespace l1skeleton
+} // namespace pcl

@@ -1,0 +1,224 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * joinFacingEnds and freeEndDirection on graphs laid by hand: pieces of one branch on
+ * either side of a gap in the data are joined; ends side by side, ends turned away, ends
+ * out of reach and pieces already joined are not.
+ */
+#include <pcl_l1skeleton/graph/facing_ends.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
+
+#include "unit/unit_test_utils.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+using pcl::l1skeleton::connectedComponents;
+using pcl::l1skeleton::Edge;
+using pcl::l1skeleton::freeEndDirection;
+using pcl::l1skeleton::Graph;
+using pcl::l1skeleton::independentLoops;
+using pcl::l1skeleton::joinFacingEnds;
+using pcl::l1skeleton::NodeScales;
+using unit::kPi;
+
+// A chain of `count` nodes from a to b (both included), appended to g; returns its first node.
+int
+addChain(Graph& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count)
+{
+  const int first = static_cast<int>(g.nodes.size());
+  for (int i = 0; i < count; ++i)
+    g.nodes.push_back(a + (b - a) * (static_cast<double>(i) / (count - 1)));
+  for (int i = first + 1; i < first + count; ++i)
+    g.edges.push_back({i - 1, i});
+  return first;
+}
+
+// Radius 0.1 and h = 0.3 at every node: the reach of a join is 0.6 and the span of an end
+// direction max(0.1, 0.15) = 0.15.
+NodeScales
+uniformScales(const Graph& g)
+{
+  NodeScales s;
+  s.radius.assign(g.nodes.size(), 0.1);
+  s.h.assign(g.nodes.size(), 0.3);
+  return s;
+}
+
+bool
+hasEdge(const Graph& g, int a, int b)
+{
+  for (const Edge& e : g.edges)
+    if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a))
+      return true;
+  return false;
+}
+
+int
+components(const Graph& g)
+{
+  std::vector<int> component;
+  return connectedComponents(g, component);
+}
+
+TEST(FreeEndDirection, OverASpanPastAHook)
+{
+  // A straight chain along x whose last node hooks sideways.
+  Graph g;
+  addChain(g, {0, 0, 0}, {3, 0, 0}, 4);
+  g.nodes.emplace_back(3.1, 0.3, 0.0);
+  g.edges.push_back({3, 4});
+  const auto adj = pcl::l1skeleton::adjacency(g);
+  // Over a span of 1: the walk passes (3,0,0) at 0.316 and stops at (2,0,0) at 1.316.
+  const Eigen::Vector3d far = freeEndDirection(g, adj, 4, 1.0);
+  const Eigen::Vector3d expected_far = Eigen::Vector3d(1.1, 0.3, 0.0).normalized();
+  EXPECT_NEAR((far - expected_far).norm(), 0.0, 1e-12);
+  // Over a span shorter than the last edge: the last edge alone, the hook.
+  const Eigen::Vector3d near = freeEndDirection(g, adj, 4, 0.1);
+  const Eigen::Vector3d expected_near = Eigen::Vector3d(0.1, 0.3, 0.0).normalized();
+  EXPECT_NEAR((near - expected_near).norm(), 0.0, 1e-12);
+  // The other end points the other way.
+  EXPECT_NEAR((freeEndDirection(g, adj, 0, 1.5) - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+TEST(FreeEndDirection, StopsAtAJunction)
+{
+  // A short arm (0.5 long) from a junction at the origin; two long arms go on from it.
+  Graph g;
+  addChain(g, {0.5, 0, 0}, {0, 0, 0}, 3); // nodes 0, 1, 2 (2 is the junction)
+  const int up = addChain(g, {0, 0.25, 0}, {0, 2, 0}, 8);
+  const int down = addChain(g, {0, -0.25, 0}, {0, -2, 0}, 8);
+  g.edges.push_back({2, up});
+  g.edges.push_back({2, down});
+  const auto adj = pcl::l1skeleton::adjacency(g);
+  ASSERT_EQ(adj[2].size(), 3u);
+  // A span of 3 would walk on into an arm; the branch ends at the junction.
+  EXPECT_NEAR((freeEndDirection(g, adj, 0, 3.0) - Eigen::Vector3d(1, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+TEST(FreeEndDirection, ZeroWithoutAnEdge)
+{
+  Graph g;
+  g.nodes.emplace_back(1.0, 2.0, 3.0);
+  const auto adj = pcl::l1skeleton::adjacency(g);
+  EXPECT_EQ(freeEndDirection(g, adj, 0, 1.0), Eigen::Vector3d::Zero());
+}
+
+TEST(JoinFacingEnds, PiecesOnEitherSideOfAGap)
+{
+  Graph g;
+  addChain(g, {0, 0, 0}, {1, 0, 0}, 11);   // nodes 0..10
+  addChain(g, {1.4, 0, 0}, {2.4, 0, 0}, 11); // nodes 11..21
+  ASSERT_EQ(components(g), 2);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_TRUE(hasEdge(g, 10, 11));
+  EXPECT_EQ(components(g), 1);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(JoinFacingEnds, NotBeyondReach)
+{
+  // The same pieces 0.7 apart: more than 2h = 0.6.
+  Graph g;
+  addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
+  addChain(g, {1.7, 0, 0}, {2.7, 0, 0}, 11);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(components(g), 2);
+}
+
+TEST(JoinFacingEnds, NotSideBySide)
+{
+  // Two parallel rods 0.3 apart: their ends point the same way, across the gap at 90 deg.
+  Graph g;
+  addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
+  addChain(g, {0, 0.3, 0}, {1, 0.3, 0}, 11);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(components(g), 2);
+}
+
+// A piece along x ending at the origin, and a piece whose end lies 0.3 from the origin at
+// `angle` degrees from the x axis and which points straight back at the origin.
+Graph
+endsAtAnAngle(double angle)
+{
+  Graph g;
+  addChain(g, {-1, 0, 0}, {0, 0, 0}, 11); // node 10 is its end
+  const Eigen::Vector3d u(std::cos(angle * kPi / 180.0), std::sin(angle * kPi / 180.0), 0.0);
+  addChain(g, 0.3 * u, 1.3 * u, 11); // node 11 is its end
+  return g;
+}
+
+TEST(JoinFacingEnds, TheGapMayTurnFromAnEndBy70Degrees)
+{
+  // The second end faces the first exactly; the first sees the gap at the angle.
+  Graph turned = endsAtAnAngle(65.0);
+  EXPECT_EQ(joinFacingEnds(turned, uniformScales(turned)), 1);
+  EXPECT_TRUE(hasEdge(turned, 10, 11));
+  Graph too_far = endsAtAnAngle(75.0);
+  EXPECT_EQ(joinFacingEnds(too_far, uniformScales(too_far)), 0);
+  EXPECT_EQ(components(too_far), 2);
+}
+
+TEST(JoinFacingEnds, ArmsWhoseJointTheScannerMissed)
+{
+  // Two arms on one line whose ends near the joint are gone: the free ends there, 0.3
+  // apart, face each other and are joined; the tips, 2.6 apart, are out of reach.
+  Graph g;
+  addChain(g, {0.15, 0, 0}, {1.3, 0, 0}, 11);
+  addChain(g, {-0.15, 0, 0}, {-1.3, 0, 0}, 11);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_TRUE(hasEdge(g, 0, 11));
+  EXPECT_EQ(components(g), 1);
+}
+
+TEST(JoinFacingEnds, NotTheTipsOfAV)
+{
+  // Two arms converging towards their tips, which end 0.3 apart, each pointing along its
+  // own arm (84 degrees off the gap between them); their other ends are 0.5 apart and
+  // point away from each other.
+  Graph v;
+  addChain(v, {0, 0, 0}, {1, 0.1, 0}, 11);
+  addChain(v, {0, 0.5, 0}, {1, 0.4, 0}, 11);
+  EXPECT_EQ(joinFacingEnds(v, uniformScales(v)), 0);
+  EXPECT_EQ(components(v), 2);
+}
+
+TEST(JoinFacingEnds, OneJoinPerPairOfComponentsShortestFirst)
+{
+  // A ring of radius 1 at 5-degree steps in two arcs, with gaps of 10 and 15 degrees:
+  // only the shorter gap is joined; closing the other would make a loop, which is for
+  // connectComponents' hole rule to decide.
+  Graph g;
+  const auto arc = [&](int from, int to) { // node angles from..to degrees, step 5
+    const int first = static_cast<int>(g.nodes.size());
+    for (int d = from; d <= to; d += 5)
+      g.nodes.emplace_back(std::cos(d * kPi / 180.0), std::sin(d * kPi / 180.0), 0.0);
+    for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
+      g.edges.push_back({i - 1, i});
+    return first;
+  };
+  const int a = arc(0, 170);   // ends at 0 and 170 degrees
+  const int b = arc(180, 345); // ends at 180 and 345: gaps of 10 (170-180) and 15 (345-360)
+  const int a_last = b - 1, b_last = static_cast<int>(g.nodes.size()) - 1;
+  ASSERT_EQ(components(g), 2);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_TRUE(hasEdge(g, a_last, b));
+  EXPECT_FALSE(hasEdge(g, b_last, a));
+  EXPECT_EQ(components(g), 1);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(JoinFacingEnds, OneComponentIsLeftAsItIs)
+{
+  Graph g;
+  addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
+  const Graph before = g;
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(g.edges, before.edges);
+}
+
+} // namespace
