@@ -289,7 +289,11 @@ skeletonize(const Points& q,
   std::vector<double> hole_scale(g.nodes.size());
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     hole_scale[v] = holeScale(scales, v);
-  g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor);
+  const auto segment_inside = [&](int a, int b) {
+    return inside.segmentInside(g.nodes[static_cast<std::size_t>(a)], scales.radius[static_cast<std::size_t>(a)],
+                                g.nodes[static_cast<std::size_t>(b)], scales.radius[static_cast<std::size_t>(b)]);
+  };
+  g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor, segment_inside);
   const auto report = [&](const char* step) {
     std::vector<int> comp;
     PCL_DEBUG("[pcl::L1MedialSkeleton] %s: %zu nodes, %zu edges, %d components, %d loops\n", step,

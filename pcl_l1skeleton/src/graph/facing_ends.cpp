@@ -14,7 +14,8 @@ namespace l1skeleton
 {
 namespace
 {
-// cos(70 degrees): the largest angle between the gap and either end's outward direction.
+// cos(70 degrees): the largest angle between a gap and the outward direction of an end it
+// continues.
 constexpr double kMinFacingCos = 0.342;
 // Reach of a join, in units of the larger h of the two ends (that of connectComponents).
 constexpr double kReachFactor = 2.0;
@@ -48,6 +49,16 @@ freeEndDirection(const Graph& g, const std::vector<std::vector<int>>& adj, int a
   return length > 0.0 ? Eigen::Vector3d(d / length) : Eigen::Vector3d::Zero();
 }
 
+bool
+continuesFreeEnd(const Graph& g, const std::vector<std::vector<int>>& adj, int a, const Eigen::Vector3d& to, double span)
+{
+  if (adj[static_cast<std::size_t>(a)].size() != 1)
+    return false;
+  const Eigen::Vector3d gap = to - g.nodes[static_cast<std::size_t>(a)];
+  const double d = gap.norm();
+  return d > 0.0 && freeEndDirection(g, adj, a, span).dot(gap) >= kMinFacingCos * d;
+}
+
 int
 joinFacingEnds(Graph& g, const NodeScales& scales)
 {
@@ -57,12 +68,9 @@ joinFacingEnds(Graph& g, const NodeScales& scales)
     return 0;
   const std::vector<std::vector<int>> adj = adjacency(g);
   std::vector<int> ends;
-  std::vector<Eigen::Vector3d> outward;
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
-    if (adj[v].size() == 1) {
+    if (adj[v].size() == 1)
       ends.push_back(static_cast<int>(v));
-      outward.push_back(freeEndDirection(g, adj, static_cast<int>(v), holeScale(scales, v)));
-    }
   // Free ends are few (a handful per branch): all pairs are cheap.
   std::vector<std::tuple<double, int, int>> pairs;
   for (std::size_t i = 0; i < ends.size(); ++i)
@@ -70,12 +78,11 @@ joinFacingEnds(Graph& g, const NodeScales& scales)
       const auto a = static_cast<std::size_t>(ends[i]), b = static_cast<std::size_t>(ends[j]);
       if (component[a] == component[b])
         continue;
-      const Eigen::Vector3d gap = g.nodes[b] - g.nodes[a];
-      const double d = gap.norm();
-      const double reach = kReachFactor * std::max(scales.h[a], scales.h[b]);
-      if (!(d > 0.0) || d > reach)
+      const double d = (g.nodes[b] - g.nodes[a]).norm();
+      if (d > kReachFactor * std::max(scales.h[a], scales.h[b]))
         continue;
-      if (outward[i].dot(gap) < kMinFacingCos * d || -outward[j].dot(gap) < kMinFacingCos * d)
+      if (!continuesFreeEnd(g, adj, ends[i], g.nodes[b], holeScale(scales, a)) ||
+          !continuesFreeEnd(g, adj, ends[j], g.nodes[a], holeScale(scales, b)))
         continue;
       pairs.emplace_back(d, ends[i], ends[j]);
     }

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
+#include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -60,7 +61,8 @@ std::vector<Edge>
 spanningSkeleton(const Points& nodes,
                  const std::vector<Edge>& candidates,
                  const std::vector<double>& scale,
-                 double loop_factor)
+                 double loop_factor,
+                 const std::function<bool(int, int)>& segment_inside)
 {
   Graph all;
   all.nodes = nodes;
@@ -104,6 +106,11 @@ spanningSkeleton(const Points& nodes,
     const auto& e = all.edges[k];
     const double bound = loop_factor * std::max(scale[static_cast<std::size_t>(e[0])], scale[static_cast<std::size_t>(e[1])]);
     if (boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
+      continue;
+    const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+    if (segment_inside && !segment_inside(e[0], e[1]) &&
+        !continuesFreeEnd(chosen, adj, e[0], nodes[b], scale[a]) &&
+        !continuesFreeEnd(chosen, adj, e[1], nodes[a], scale[b]))
       continue;
     chosen.edges.push_back(e);
     adj[static_cast<std::size_t>(e[0])].push_back(e[1]);

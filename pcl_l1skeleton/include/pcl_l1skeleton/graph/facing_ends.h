@@ -24,18 +24,28 @@ freeEndDirection(const Graph& graph,
                  int a,
                  double span);
 
+/** \brief Whether the segment from the free end a to the point `to` continues a's branch:
+ *  it is within 70 degrees of freeEndDirection(graph, adjacency, a, span). The 70 degrees
+ *  let a gap on a curved branch through: on an arc the chord turns from each end's tangent
+ *  by half the arc's angle, and the end direction, taken over a span, turns the other way.
+ *  False when a is not a free end (degree 1). */
+bool
+continuesFreeEnd(const Graph& graph,
+                 const std::vector<std::vector<int>>& adjacency,
+                 int a,
+                 const Eigen::Vector3d& to,
+                 double span);
+
 /** \brief Join the separate components of a skeleton across gaps in the data (what a
  *  scanner leaves behind an occluding part): two free ends of different components are
  *  joined when they are closer than twice the larger h at which they formed (the reach of
- *  connectComponents) and face each other: the segment between them is within 70 degrees
- *  of both ends' outward directions (freeEndDirection over max(radius, h/2)).
+ *  connectComponents) and face each other: the segment between them continues both
+ *  (continuesFreeEnd over max(radius, h/2)).
  *
  * connectComponents joins only where the joining segment stays inside the shape, which a
  * gap in the data is not. Facing ends tell such a gap from the space between two parts of
- * a shape: two parallel tubes end side by side, pointing the same way, and the arms of a
- * star point away from each other. The 70 degrees let a gap on a curved branch through:
- * on an arc the chord turns from each end's tangent by half the arc's angle, and the end
- * direction, taken over a span, turns the other way.
+ * a shape: two parallel tubes end side by side, pointing the same way, and the tips of
+ * the arms of a star point away from each other.
  *
  * Each end takes at most one join; the shortest pairs go first, and a pair whose
  * components were joined already is skipped (no loop is made). A graph of one component

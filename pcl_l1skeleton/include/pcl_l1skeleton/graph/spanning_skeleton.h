@@ -5,6 +5,7 @@
 
 #include <pcl_l1skeleton/common/point_types.h>
 
+#include <functional>
 #include <vector>
 
 namespace pcl
@@ -17,17 +18,27 @@ namespace l1skeleton
  *  loop_factor times the scale of its nodes — a hole of the shape (the torus, the cells
  *  of a ladder) rather than a knot of edges around a junction. Candidates are tried
  *  shortest first, so each hole is closed once, by its shortest edge.
+ *
+ *  An edge that closes a hole must also stay inside the shape (segment_inside), unless it
+ *  continues a free end of the forest (continuesFreeEnd over the end's scale): a ring
+ *  whose scan has a gap is traced into an arc whose ends face each other across the gap,
+ *  whereas a contact between two coils of a helix, or across the void between two arms,
+ *  leaves the side of a branch and crosses empty space. Without the rule, outliers and
+ *  holes in the data closed such contacts into false loops.
  * \param[in] nodes node positions
  * \param[in] candidates candidate edges
  * \param[in] scale per node the size below which holes are not resolved (the larger of
  *  the local radius and half the neighbourhood radius h at which the node formed)
  * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
+ * \param[in] segment_inside whether the segment between two nodes stays inside the shape
+ *  (InsideTest::segmentInside); when empty, every hole edge is taken
  * \return the chosen edges, normalised */
 std::vector<Edge>
 spanningSkeleton(const Points& nodes,
                  const std::vector<Edge>& candidates,
                  const std::vector<double>& scale,
-                 double loop_factor);
+                 double loop_factor,
+                 const std::function<bool(int, int)>& segment_inside = {});
 
 /** \brief Length of the shortest path from a to b in the graph, or infinity when it is longer
  *  than bound. A Dijkstra search that stops once the bound is passed, so the cost stays local.
