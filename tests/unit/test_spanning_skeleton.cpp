@@ -69,7 +69,8 @@ TEST(SpanningSkeleton, AGapInTheDataBetweenFreeEndsClosesTheRing)
   const OpenRing ring;
   const std::vector<double> scale(ring.nodes.size(), kScale);
   // The gap holds no data (never inside), but it continues both free ends.
-  const auto edges = spanningSkeleton(ring.nodes, ring.candidates, scale, kLoopFactor, kNeverInside);
+  const auto edges =
+      spanningSkeleton(ring.nodes, ring.candidates, scale, kLoopFactor, kNeverInside);
   EXPECT_EQ(edges.size(), ring.nodes.size());
   EXPECT_EQ(loopsOf(ring.nodes, edges), 1);
 }
@@ -102,7 +103,8 @@ TEST(SpanningSkeleton, NoHoleAcrossEmptySpace)
   const Arch arch;
   ASSERT_EQ(arch.nodes.size(), 51u);
   const std::vector<double> scale(arch.nodes.size(), kScale);
-  const auto edges = spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kNeverInside);
+  const auto edges =
+      spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kNeverInside);
   EXPECT_EQ(loopsOf(arch.nodes, edges), 0);
   EXPECT_EQ(edges.size(), arch.nodes.size() - 1);
 }
@@ -113,7 +115,8 @@ TEST(SpanningSkeleton, HolesInsideTheShapeAreClosed)
   // lengths), then the feet, whose way round through the middles (3.0) is still a hole.
   const Arch arch;
   const std::vector<double> scale(arch.nodes.size(), kScale);
-  const auto edges = spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kAlwaysInside);
+  const auto edges =
+      spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kAlwaysInside);
   EXPECT_EQ(loopsOf(arch.nodes, edges), 2);
   // Without a predicate every hole edge is taken, as before the inside rule.
   const auto unchecked = spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor);
@@ -125,7 +128,8 @@ TEST(SpanningSkeleton, AShortCycleIsNoHoleEvenInside)
   // A bound beyond the ring's circumference: the gap is a knot, not a hole.
   const OpenRing ring;
   const std::vector<double> scale(ring.nodes.size(), 2.0);
-  const auto edges = spanningSkeleton(ring.nodes, ring.candidates, scale, kLoopFactor, kAlwaysInside);
+  const auto edges =
+      spanningSkeleton(ring.nodes, ring.candidates, scale, kLoopFactor, kAlwaysInside);
   EXPECT_EQ(loopsOf(ring.nodes, edges), 0);
 }
 

@@ -40,17 +40,23 @@ freeEndDirection(const Graph& g, const std::vector<std::vector<int>>& adj, int a
       }
     if (next < 0)
       break;
-    walked += (g.nodes[static_cast<std::size_t>(next)] - g.nodes[static_cast<std::size_t>(current)]).norm();
+    walked += (g.nodes[static_cast<std::size_t>(next)] - g.nodes[static_cast<std::size_t>(current)])
+                  .norm();
     previous = current;
     current = next;
   }
-  const Eigen::Vector3d d = g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(current)];
+  const Eigen::Vector3d d =
+      g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(current)];
   const double length = d.norm();
   return length > 0.0 ? Eigen::Vector3d(d / length) : Eigen::Vector3d::Zero();
 }
 
 bool
-continuesFreeEnd(const Graph& g, const std::vector<std::vector<int>>& adj, int a, const Eigen::Vector3d& to, double span)
+continuesFreeEnd(const Graph& g,
+                 const std::vector<std::vector<int>>& adj,
+                 int a,
+                 const Eigen::Vector3d& to,
+                 double span)
 {
   if (adj[static_cast<std::size_t>(a)].size() != 1)
     return false;

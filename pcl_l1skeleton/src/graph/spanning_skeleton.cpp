@@ -104,10 +104,10 @@ spanningSkeleton(const Points& nodes,
                    [&](std::size_t a, std::size_t b) { return length(all.edges[a]) < length(all.edges[b]); });
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
-    const double bound = loop_factor * std::max(scale[static_cast<std::size_t>(e[0])], scale[static_cast<std::size_t>(e[1])]);
+    const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+    const double bound = loop_factor * std::max(scale[a], scale[b]);
     if (boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
       continue;
-    const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
     if (segment_inside && !segment_inside(e[0], e[1]) &&
         !continuesFreeEnd(chosen, adj, e[0], nodes[b], scale[a]) &&
         !continuesFreeEnd(chosen, adj, e[1], nodes[a], scale[b]))

@@ -32,8 +32,9 @@ inline int
 unionFindRoot(std::vector<int>& parent, int a)
 {
   while (parent[static_cast<std::size_t>(a)] != a) {
-    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    a = parent[static_cast<std::size_t>(a)];
+    int& up = parent[static_cast<std::size_t>(a)];
+    up = parent[static_cast<std::size_t>(up)];
+    a = up;
   }
   return a;
 }
