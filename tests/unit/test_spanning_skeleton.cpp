@@ -2,9 +2,10 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
  * spanningSkeleton's holes on graphs laid by hand, with the inside test given as a plain
- * predicate: a hole edge is closed when its cycle is long and it stays inside the shape,
- * or when it continues a free end across a gap in the data; a contact between the sides
- * of two branches across empty space is not closed.
+ * predicate: a hole edge is closed when its cycle is long (against the nodes' scale and
+ * against the edge) and it stays inside the shape, or when it continues a free end across
+ * a gap in the data; a contact between the sides of two branches across empty space, and
+ * a chord across a knot, are not closed.
  */
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
@@ -75,52 +76,79 @@ TEST(SpanningSkeleton, AGapInTheDataBetweenFreeEndsClosesTheRing)
   EXPECT_EQ(loopsOf(ring.nodes, edges), 1);
 }
 
-// An arch: a left leg from (0,0) up to (0,2), a top to (1,2) and a right leg down to (1,0),
-// at 0.1 spacing (nodes 0..20, 21..29, 30..50). Two more candidates cross the air under it,
-// both 1.0 long, between paths 3 long (a hole by length): one between the middles of the
-// legs (nodes 10 and 40, each inside a branch), one between the feet (nodes 0 and 50, free
-// ends pointing down, 90 degrees off the gap).
+// An arch of legs `height` tall and a top 1 wide, nodes at 0.1 spacing: the left leg from
+// (0,0) up to (0,height) (nodes 0..10 height), the top, and the right leg down to (1,0)
+// (the last node). The chain is the forest; extra candidates cross the air under it.
 struct Arch
 {
   Points nodes;
   std::vector<Edge> candidates;
-  Arch()
+  int legNodes; // nodes per leg
+  explicit Arch(int height)
   {
-    for (int i = 0; i <= 20; ++i)
+    legNodes = 10 * height + 1;
+    for (int i = 0; i < legNodes; ++i)
       nodes.emplace_back(0.0, 0.1 * i, 0.0);
     for (int i = 1; i <= 9; ++i)
-      nodes.emplace_back(0.1 * i, 2.0, 0.0);
-    for (int i = 20; i >= 0; --i)
+      nodes.emplace_back(0.1 * i, static_cast<double>(height), 0.0);
+    for (int i = legNodes - 1; i >= 0; --i)
       nodes.emplace_back(1.0, 0.1 * i, 0.0);
     chainEdges(candidates, 0, static_cast<int>(nodes.size()) - 1);
-    candidates.push_back({10, 40});
-    candidates.push_back({0, 50});
+  }
+  int
+  last() const
+  {
+    return static_cast<int>(nodes.size()) - 1;
+  }
+  // The right leg's node at the height of left node i.
+  int
+  across(int i) const
+  {
+    return last() - i;
   }
 };
 
 TEST(SpanningSkeleton, NoHoleAcrossEmptySpace)
 {
-  const Arch arch;
+  // Legs 2 tall. Two candidates 1.0 long cross the air: between the legs at height 0.3
+  // (nodes inside a branch; the way round is 1.7 + 1 + 1.7 = 4.4) and between the feet
+  // (free ends pointing down, 90 degrees off the gap; the way round is 5). Both ways round
+  // are holes by length; neither edge stays inside the shape or continues a free end.
+  Arch arch(2);
   ASSERT_EQ(arch.nodes.size(), 51u);
+  arch.candidates.push_back({3, arch.across(3)});
+  arch.candidates.push_back({0, arch.last()});
   const std::vector<double> scale(arch.nodes.size(), kScale);
   const auto edges =
       spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kNeverInside);
   EXPECT_EQ(loopsOf(arch.nodes, edges), 0);
   EXPECT_EQ(edges.size(), arch.nodes.size() - 1);
+  // Inside the shape the first is a hole; after it the feet's way round through it is
+  // 0.3 + 1 + 0.3 = 1.6, under 4 times their gap: the same hole again, not a second one.
+  const auto inside =
+      spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kAlwaysInside);
+  EXPECT_EQ(loopsOf(arch.nodes, inside), 1);
+  // Without a predicate every hole edge is taken, as before the inside rule.
+  EXPECT_EQ(spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor), inside);
 }
 
-TEST(SpanningSkeleton, HolesInsideTheShapeAreClosed)
+TEST(SpanningSkeleton, AChordAcrossAKnotIsNoHole)
 {
-  // The same candidates inside the shape: the middles close first (the earlier of two equal
-  // lengths), then the feet, whose way round through the middles (3.0) is still a hole.
-  const Arch arch;
-  const std::vector<double> scale(arch.nodes.size(), kScale);
-  const auto edges =
-      spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor, kAlwaysInside);
-  EXPECT_EQ(loopsOf(arch.nodes, edges), 2);
-  // Without a predicate every hole edge is taken, as before the inside rule.
-  const auto unchecked = spanningSkeleton(arch.nodes, arch.candidates, scale, kLoopFactor);
-  EXPECT_EQ(unchecked, edges);
+  // Legs 1 tall: the chord between the feet (1.0) closes a way round of 3, long by the
+  // scale rule (6 * 0.1) but under 4 times the chord: a knot, not a hole, even inside.
+  Arch knot(1);
+  knot.candidates.push_back({0, knot.last()});
+  const std::vector<double> scale(knot.nodes.size(), kScale);
+  EXPECT_EQ(loopsOf(knot.nodes, spanningSkeleton(knot.nodes, knot.candidates, scale, kLoopFactor,
+                                                 kAlwaysInside)),
+            0);
+  // Legs 2 tall: the way round is 5, more than 4 chords: a hole.
+  Arch cell(2);
+  cell.candidates.push_back({0, cell.last()});
+  const std::vector<double> cell_scale(cell.nodes.size(), kScale);
+  EXPECT_EQ(loopsOf(cell.nodes, spanningSkeleton(cell.nodes, cell.candidates, cell_scale,
+                                                 kLoopFactor, kAlwaysInside)),
+            1);
 }
 
 TEST(SpanningSkeleton, AShortCycleIsNoHoleEvenInside)

@@ -17,6 +17,14 @@ namespace pcl
 {
 namespace l1skeleton
 {
+namespace
+{
+// An edge closes a hole only when the forest's way round is more than this many times as long
+// as the edge: the gap that tracing leaves in a ring or a cell is a small part of it, whereas
+// a chord across the knot of branches at a junction is a third of its triangle or more.
+constexpr double kHolePathToEdgeRatio = 4.0;
+} // namespace
+
 double
 boundedPathLength(const Points& nodes,
                   const std::vector<std::vector<int>>& adj,
@@ -105,7 +113,8 @@ spanningSkeleton(const Points& nodes,
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
-    const double bound = loop_factor * std::max(scale[a], scale[b]);
+    const double bound =
+        std::max(loop_factor * std::max(scale[a], scale[b]), kHolePathToEdgeRatio * length(e));
     if (boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
       continue;
     if (segment_inside && !segment_inside(e[0], e[1]) &&
