@@ -24,19 +24,8 @@ using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::joinFacingEnds;
 using pcl::l1skeleton::NodeScales;
+using unit::addChain;
 using unit::kPi;
-
-// A chain of `count` nodes from a to b (both included), appended to g; returns its first node.
-int
-addChain(Graph& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count)
-{
-  const int first = static_cast<int>(g.nodes.size());
-  for (int i = 0; i < count; ++i)
-    g.nodes.push_back(a + (b - a) * (static_cast<double>(i) / (count - 1)));
-  for (int i = first + 1; i < first + count; ++i)
-    g.edges.push_back({i - 1, i});
-  return first;
-}
 
 // Radius 0.1 and h = 0.3 at every node: the reach of a join is 0.6 and the span of an end
 // direction max(0.1, 0.15) = 0.15.

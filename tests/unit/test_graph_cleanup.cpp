@@ -28,6 +28,7 @@ using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::InsideTest;
 using pcl::l1skeleton::NodeScales;
 using pcl::l1skeleton::Points;
+using unit::addChain;
 using unit::kPi;
 
 constexpr double kTube = 0.2;
@@ -59,17 +60,6 @@ addTube(Points& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count
     const double t = rng.uniform(), phi = 2.0 * kPi * rng.uniform();
     q.push_back(a + t * (b - a) + kTube * (std::cos(phi) * u + std::sin(phi) * v));
   }
-}
-
-// A chain of nodes from a to b (both included), `count` nodes, appended to g.
-void
-addChain(Graph& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count)
-{
-  const int first = static_cast<int>(g.nodes.size());
-  for (int i = 0; i < count; ++i)
-    g.nodes.push_back(a + (b - a) * (static_cast<double>(i) / (count - 1)));
-  for (int i = first + 1; i < first + count; ++i)
-    g.edges.push_back({i - 1, i});
 }
 
 NodeScales

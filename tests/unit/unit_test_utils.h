@@ -169,4 +169,18 @@ asSortedSet(const std::vector<int>& indices, const std::vector<double>& sqr_dist
   return out;
 }
 
+/** \brief Append a chain of `count` nodes evenly from a to b (both included) to the graph,
+ *  with an edge between consecutive nodes.
+ * \return the index of its first node (at a) */
+inline int
+addChain(pcl::l1skeleton::Graph& g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count)
+{
+  const int first = static_cast<int>(g.nodes.size());
+  for (int i = 0; i < count; ++i)
+    g.nodes.push_back(a + (b - a) * (static_cast<double>(i) / (count - 1)));
+  for (int i = first + 1; i < first + count; ++i)
+    g.edges.push_back({i - 1, i});
+  return first;
+}
+
 } // namespace unit
