@@ -290,8 +290,7 @@ skeletonize(const Points& q,
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     hole_scale[v] = holeScale(scales, v);
   const auto segment_inside = [&](int a, int b) {
-    const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-    return inside.segmentInside(g.nodes[i], scales.radius[i], g.nodes[j], scales.radius[j]);
+    return segmentInsideBetween(inside, g, scales, a, b);
   };
   g.edges = spanningSkeleton(g.nodes, candidates, hole_scale, kShortCycleFactor, segment_inside);
   const auto report = [&](const char* step) {

@@ -19,7 +19,6 @@ namespace
 constexpr double kMinFacingCos = 0.342;
 // Reach of a join, in units of the larger h of the two ends (that of connectComponents).
 constexpr double kReachFactor = 2.0;
-
 } // namespace
 
 Eigen::Vector3d

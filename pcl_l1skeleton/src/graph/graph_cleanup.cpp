@@ -151,10 +151,6 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
   std::sort(pairs.begin(), pairs.end());
   std::vector<int> parent(static_cast<std::size_t>(count));
   std::iota(parent.begin(), parent.end(), 0);
-  const auto inside_gap = [&](int a, int b) {
-    return inside.segmentInside(g.nodes[static_cast<std::size_t>(a)], scales.radius[static_cast<std::size_t>(a)],
-                                g.nodes[static_cast<std::size_t>(b)], scales.radius[static_cast<std::size_t>(b)]);
-  };
   int added = 0;
   std::vector<std::size_t> closing; // pairs of free ends of pieces already joined
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -167,7 +163,7 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
         closing.push_back(k);
       continue;
     }
-    if (!inside_gap(a, b))
+    if (!segmentInsideBetween(inside, g, scales, a, b))
       continue;
     parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
     g.edges.push_back({a, b});
@@ -189,7 +185,8 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
         continue;
       const double bound = loop_factor * std::max(holeScale(scales, static_cast<std::size_t>(a)),
                                                   holeScale(scales, static_cast<std::size_t>(b)));
-      if (boundedPathLength(g.nodes, adj, a, b, bound, false) <= bound || !inside_gap(a, b))
+      if (boundedPathLength(g.nodes, adj, a, b, bound, false) <= bound ||
+          !segmentInsideBetween(inside, g, scales, a, b))
         continue;
       g.edges.push_back({a, b});
       adj[static_cast<std::size_t>(a)].push_back(b);

@@ -1,8 +1,8 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
-#include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
+#include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -122,8 +122,8 @@ spanningSkeleton(const Points& nodes,
         !continuesFreeEnd(chosen, adj, e[1], nodes[a], scale[b]))
       continue;
     chosen.edges.push_back(e);
-    adj[static_cast<std::size_t>(e[0])].push_back(e[1]);
-    adj[static_cast<std::size_t>(e[1])].push_back(e[0]);
+    adj[a].push_back(e[1]);
+    adj[b].push_back(e[0]);
   }
   normalizeEdges(chosen);
   return chosen.edges;

@@ -30,6 +30,16 @@ holeScale(const NodeScales& scales, std::size_t v)
   return std::max(scales.radius[v], 0.5 * scales.h[v]);
 }
 
+/** \brief InsideTest::segmentInside for the segment between nodes a and b of the graph,
+ *  with their local radii. */
+inline bool
+segmentInsideBetween(
+    const InsideTest& inside, const Graph& graph, const NodeScales& scales, int a, int b)
+{
+  const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
+  return inside.segmentInside(graph.nodes[i], scales.radius[i], graph.nodes[j], scales.radius[j]);
+}
+
 /** \brief Remove spurs: branches from a junction to a free end shorter than factor times
  *  the junction's local radius, or than half the radius h at which its tip formed
  *  (bumps of the surface, not limbs).
