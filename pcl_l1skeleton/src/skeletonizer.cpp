@@ -306,7 +306,7 @@ skeletonize(const Points& q,
   connectComponents(g, scales, inside, kShortCycleFactor);
   // What is still apart may be apart only in the data: pieces of one branch on either side
   // of what the scanner did not see.
-  joinFacingEnds(g, scales);
+  joinFacingEnds(g, scales, kShortCycleFactor);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");

@@ -2,8 +2,9 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
  * joinFacingEnds and freeEndDirection on graphs laid by hand: pieces of one branch on
- * either side of a gap in the data are joined; ends side by side, ends turned away, ends
- * out of reach and pieces already joined are not.
+ * either side of a gap in the data are joined, and so are the ends of one ring's arc; ends
+ * side by side, ends turned away, ends out of reach and ends whose way round is short (a
+ * knot) are not.
  */
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
@@ -26,6 +27,10 @@ using pcl::l1skeleton::joinFacingEnds;
 using pcl::l1skeleton::NodeScales;
 using unit::addChain;
 using unit::kPi;
+
+// The hole rule's factor, as the skeletonizer passes it: cycles shorter than 6 scales
+// (6 * 0.15 = 0.9 with the scales below) are knots.
+constexpr double kLoopFactor = 6.0;
 
 // Radius 0.1 and h = 0.3 at every node: the reach of a join is 0.6 and the span of an end
 // direction max(0.1, 0.15) = 0.15.
@@ -103,7 +108,7 @@ TEST(JoinFacingEnds, PiecesOnEitherSideOfAGap)
   addChain(g, {0, 0, 0}, {1, 0, 0}, 11);   // nodes 0..10
   addChain(g, {1.4, 0, 0}, {2.4, 0, 0}, 11); // nodes 11..21
   ASSERT_EQ(components(g), 2);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 1);
   EXPECT_TRUE(hasEdge(g, 10, 11));
   EXPECT_EQ(components(g), 1);
   EXPECT_EQ(independentLoops(g), 0);
@@ -115,7 +120,7 @@ TEST(JoinFacingEnds, NotBeyondReach)
   Graph g;
   addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
   addChain(g, {1.7, 0, 0}, {2.7, 0, 0}, 11);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(components(g), 2);
 }
 
@@ -125,7 +130,7 @@ TEST(JoinFacingEnds, NotSideBySide)
   Graph g;
   addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
   addChain(g, {0, 0.3, 0}, {1, 0.3, 0}, 11);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(components(g), 2);
 }
 
@@ -145,10 +150,10 @@ TEST(JoinFacingEnds, TheGapMayTurnFromAnEndBy70Degrees)
 {
   // The second end faces the first exactly; the first sees the gap at the angle.
   Graph turned = endsAtAnAngle(65.0);
-  EXPECT_EQ(joinFacingEnds(turned, uniformScales(turned)), 1);
+  EXPECT_EQ(joinFacingEnds(turned, uniformScales(turned), kLoopFactor), 1);
   EXPECT_TRUE(hasEdge(turned, 10, 11));
   Graph too_far = endsAtAnAngle(75.0);
-  EXPECT_EQ(joinFacingEnds(too_far, uniformScales(too_far)), 0);
+  EXPECT_EQ(joinFacingEnds(too_far, uniformScales(too_far), kLoopFactor), 0);
   EXPECT_EQ(components(too_far), 2);
 }
 
@@ -159,7 +164,7 @@ TEST(JoinFacingEnds, ArmsWhoseJointTheScannerMissed)
   Graph g;
   addChain(g, {0.15, 0, 0}, {1.3, 0, 0}, 11);
   addChain(g, {-0.15, 0, 0}, {-1.3, 0, 0}, 11);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 1);
   EXPECT_TRUE(hasEdge(g, 0, 11));
   EXPECT_EQ(components(g), 1);
 }
@@ -172,15 +177,15 @@ TEST(JoinFacingEnds, NotTheTipsOfAV)
   Graph v;
   addChain(v, {0, 0, 0}, {1, 0.1, 0}, 11);
   addChain(v, {0, 0.5, 0}, {1, 0.4, 0}, 11);
-  EXPECT_EQ(joinFacingEnds(v, uniformScales(v)), 0);
+  EXPECT_EQ(joinFacingEnds(v, uniformScales(v), kLoopFactor), 0);
   EXPECT_EQ(components(v), 2);
 }
 
 TEST(JoinFacingEnds, OneJoinPerPairOfComponentsShortestFirst)
 {
-  // A ring of radius 1 at 5-degree steps in two arcs, with gaps of 10 and 15 degrees:
-  // only the shorter gap is joined; closing the other would make a loop, which is for
-  // connectComponents' hole rule to decide.
+  // A ring of radius 1 at 5-degree steps in two arcs, with gaps of 10 and 15 degrees: the
+  // shorter gap joins the arcs, and the other then closes the ring, whose way round (about
+  // 6) is far more than 6 scales (0.9) and 4 times the gap.
   Graph g;
   const auto arc = [&](int from, int to) { // node angles from..to degrees, step 5
     const int first = static_cast<int>(g.nodes.size());
@@ -194,19 +199,54 @@ TEST(JoinFacingEnds, OneJoinPerPairOfComponentsShortestFirst)
   const int b = arc(180, 345); // ends at 180 and 345: gaps of 10 (170-180) and 15 (345-360)
   const int a_last = b - 1, b_last = static_cast<int>(g.nodes.size()) - 1;
   ASSERT_EQ(components(g), 2);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 1);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 2);
   EXPECT_TRUE(hasEdge(g, a_last, b));
-  EXPECT_FALSE(hasEdge(g, b_last, a));
+  EXPECT_TRUE(hasEdge(g, b_last, a));
   EXPECT_EQ(components(g), 1);
-  EXPECT_EQ(independentLoops(g), 0);
+  EXPECT_EQ(independentLoops(g), 1);
 }
 
-TEST(JoinFacingEnds, OneComponentIsLeftAsItIs)
+/** An arc of radius r at 10-degree steps from `from` to `to` degrees, in the xy plane. */
+Graph
+arcGraph(double r, int from, int to)
+{
+  Graph g;
+  for (int d = from; d <= to; d += 10)
+    g.nodes.emplace_back(r * std::cos(d * kPi / 180.0), r * std::sin(d * kPi / 180.0), 0.0);
+  for (int i = 1; i < static_cast<int>(g.nodes.size()); ++i)
+    g.edges.push_back({i - 1, i});
+  return g;
+}
+
+TEST(JoinFacingEnds, AnArcOfARingIsClosedAcrossItsGap)
+{
+  // One piece: a ring of radius 1 with a gap of 20 degrees (0.35 long) where the scan saw
+  // nothing. The way round (5.9) makes it a hole.
+  Graph g = arcGraph(1.0, 0, 340);
+  const int last = static_cast<int>(g.nodes.size()) - 1;
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 1);
+  EXPECT_TRUE(hasEdge(g, 0, last));
+  EXPECT_EQ(independentLoops(g), 1);
+}
+
+TEST(JoinFacingEnds, ASmallArcIsAKnotAndStaysOpen)
+{
+  // The same arc at radius 0.1: the ends face each other 0.035 apart, but the way round
+  // (0.59) is shorter than 6 scales (0.9): the cycle would be a knot, not a hole.
+  Graph g = arcGraph(0.1, 0, 340);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(independentLoops(g), 0);
+  // Where the way round is long enough in scales but under 4 times the gap, neither.
+  Graph wide = arcGraph(0.3, 0, 270); // gap 0.42, way round 1.41 < 4 * 0.42
+  EXPECT_EQ(joinFacingEnds(wide, uniformScales(wide), kLoopFactor), 0);
+}
+
+TEST(JoinFacingEnds, AStraightBranchIsLeftAsItIs)
 {
   Graph g;
   addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
   const Graph before = g;
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g)), 0);
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(g.edges, before.edges);
 }
 

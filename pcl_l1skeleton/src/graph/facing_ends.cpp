@@ -3,6 +3,7 @@
  */
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
+#include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <algorithm>
 #include <numeric>
@@ -65,13 +66,11 @@ continuesFreeEnd(const Graph& g,
 }
 
 int
-joinFacingEnds(Graph& g, const NodeScales& scales)
+joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
 {
   std::vector<int> component;
   const int count = connectedComponents(g, component);
-  if (count <= 1)
-    return 0;
-  const std::vector<std::vector<int>> adj = adjacency(g);
+  std::vector<std::vector<int>> adj = adjacency(g);
   std::vector<int> ends;
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     if (adj[v].size() == 1)
@@ -81,8 +80,6 @@ joinFacingEnds(Graph& g, const NodeScales& scales)
   for (std::size_t i = 0; i < ends.size(); ++i)
     for (std::size_t j = i + 1; j < ends.size(); ++j) {
       const auto a = static_cast<std::size_t>(ends[i]), b = static_cast<std::size_t>(ends[j]);
-      if (component[a] == component[b])
-        continue;
       const double d = (g.nodes[b] - g.nodes[a]).norm();
       if (d > kReachFactor * std::max(scales.h[a], scales.h[b]))
         continue;
@@ -98,15 +95,21 @@ joinFacingEnds(Graph& g, const NodeScales& scales)
   int added = 0;
   for (const auto& [d, a, b] : pairs) {
     (void)d;
-    if (joined[static_cast<std::size_t>(a)] || joined[static_cast<std::size_t>(b)])
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    if (joined[ua] || joined[ub])
       continue;
-    const int ra = unionFindRoot(parent, component[static_cast<std::size_t>(a)]);
-    const int rb = unionFindRoot(parent, component[static_cast<std::size_t>(b)]);
-    if (ra == rb)
+    const int ra = unionFindRoot(parent, component[ua]);
+    const int rb = unionFindRoot(parent, component[ub]);
+    // Within one piece the join closes a cycle: kept only when it is a hole of the shape
+    // (a ring whose scan has a gap), not a knot.
+    if (ra == rb && !closesHole(g.nodes, adj, a, b, holeScale(scales, ua), holeScale(scales, ub),
+                                loop_factor))
       continue;
     parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
     g.edges.push_back({a, b});
-    joined[static_cast<std::size_t>(a)] = joined[static_cast<std::size_t>(b)] = 1;
+    adj[ua].push_back(b);
+    adj[ub].push_back(a);
+    joined[ua] = joined[ub] = 1;
     ++added;
   }
   normalizeEdges(g);

@@ -25,6 +25,21 @@ namespace
 constexpr double kHolePathToEdgeRatio = 4.0;
 } // namespace
 
+bool
+closesHole(const Points& nodes,
+           const std::vector<std::vector<int>>& adj,
+           int a,
+           int b,
+           double scale_a,
+           double scale_b,
+           double loop_factor)
+{
+  const double edge =
+      (nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm();
+  const double bound = std::max(loop_factor * std::max(scale_a, scale_b), kHolePathToEdgeRatio * edge);
+  return boundedPathLength(nodes, adj, a, b, bound, false) > bound;
+}
+
 double
 boundedPathLength(const Points& nodes,
                   const std::vector<std::vector<int>>& adj,
@@ -113,9 +128,7 @@ spanningSkeleton(const Points& nodes,
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
-    const double bound =
-        std::max(loop_factor * std::max(scale[a], scale[b]), kHolePathToEdgeRatio * length(e));
-    if (boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
+    if (!closesHole(nodes, adj, e[0], e[1], scale[a], scale[b], loop_factor))
       continue;
     if (segment_inside && !segment_inside(e[0], e[1]) &&
         !continuesFreeEnd(chosen, adj, e[0], nodes[b], scale[a]) &&

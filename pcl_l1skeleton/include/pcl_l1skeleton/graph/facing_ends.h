@@ -36,23 +36,27 @@ continuesFreeEnd(const Graph& graph,
                  const Eigen::Vector3d& to,
                  double span);
 
-/** \brief Join the separate components of a skeleton across gaps in the data (what a
- *  scanner leaves behind an occluding part): two free ends of different components are
- *  joined when they are closer than twice the larger h at which they formed (the reach of
- *  connectComponents) and face each other: the segment between them continues both
- *  (continuesFreeEnd over max(radius, h/2)).
+/** \brief Join pieces of a skeleton across gaps in the data (what a scanner leaves behind
+ *  an occluding part, or where the density falls): two free ends are joined when they are
+ *  closer than twice the larger h at which they formed (the reach of connectComponents) and
+ *  face each other: the segment between them continues both (continuesFreeEnd over
+ *  max(radius, h/2)).
  *
  * connectComponents joins only where the joining segment stays inside the shape, which a
  * gap in the data is not. Facing ends tell such a gap from the space between two parts of
  * a shape: two parallel tubes end side by side, pointing the same way, and the tips of
  * the arms of a star point away from each other.
  *
- * Each end takes at most one join; the shortest pairs go first, and a pair whose
- * components were joined already is skipped (no loop is made). A graph of one component
- * is left as it is.
+ * Two ends of different components are always joined. Two ends of one component are
+ * joined only when the new edge closes a hole (closesHole with loop_factor): the way round
+ * is long, as in a ring or a cell whose scan has a gap; a short way round is a knot.
+ * Each end takes at most one join, the shortest pairs first.
+ * \param[in,out] graph the skeleton
+ * \param[in] scales per node the radius and the h at which it formed
+ * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
  * \return the number of edges added */
 int
-joinFacingEnds(Graph& graph, const NodeScales& scales);
+joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
 
 } // namespace l1skeleton
 } // namespace pcl

@@ -42,6 +42,27 @@ spanningSkeleton(const Points& nodes,
                  double loop_factor,
                  const std::function<bool(int, int)>& segment_inside = {});
 
+/** \brief Whether a new edge between a and b would close a hole of the shape rather than a
+ *  knot: the graph's shortest path between them is longer than loop_factor times the
+ *  larger of their scales, and more than 4 times the edge itself (the rule of
+ *  spanningSkeleton, which joinFacingEnds shares). False when the path is short; true
+ *  when there is none.
+ * \param[in] nodes node positions
+ * \param[in] adjacency adjacency lists of the graph without the new edge
+ * \param[in] a one end of the new edge
+ * \param[in] b the other end
+ * \param[in] scale_a scale of a (max(radius, h/2))
+ * \param[in] scale_b scale of b
+ * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes */
+bool
+closesHole(const Points& nodes,
+           const std::vector<std::vector<int>>& adjacency,
+           int a,
+           int b,
+           double scale_a,
+           double scale_b,
+           double loop_factor);
+
 /** \brief Length of the shortest path from a to b in the graph, or infinity when it is longer
  *  than bound. A Dijkstra search that stops once the bound is passed, so the cost stays local.
  * \param[in] nodes node positions
