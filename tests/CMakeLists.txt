@@ -70,7 +70,7 @@ endif()
 
 # The benchmark's smoke test runs the tool, so it exists only when the tool does.
 if(TARGET pcl_l1_skeleton_bench)
-  pcl_l1skeleton_add_tests(bench)
+  pcl_l1skeleton_add_tests(bench pcl_l1skeleton)
   add_dependencies(test_bench_test_bench_tool pcl_l1_skeleton_bench)
 endif()
 

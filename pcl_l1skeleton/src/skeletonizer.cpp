@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/branches/branch_growth.h>
+#include <pcl_l1skeleton/common/sample_budget.h>
 #include <pcl_l1skeleton/common/sample_state.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
@@ -198,11 +199,11 @@ skeletonize(const Points& q,
   result.times.density = seconds(t_phase);
 
   // Random samples X (Section 3).
-  std::size_t m = p.sample_count > 0 ? static_cast<std::size_t>(p.sample_count)
-                                     : static_cast<std::size_t>(std::llround(p.sample_ratio * n));
-  if (p.sample_count == 0)
-    m = std::max(m, std::min(static_cast<std::size_t>(p.min_sample_count), q.size()));
-  m = std::min(m, q.size());
+  const std::size_t m = sampleCount(p, q.size());
+  // Branch detection smooths sigma over as much of the surface as the paper's K does at its
+  // ratio, however many samples the minimum adds.
+  Parameters detection = p;
+  detection.sigma_smoothing_k = sigmaSmoothingK(p, m, q.size());
   Points start;
   for (const int j : drawSamples(q.size(), m, p.seed))
     start.push_back(q[static_cast<std::size_t>(j)]);
@@ -232,7 +233,7 @@ skeletonize(const Points& q,
     result.times.contraction += seconds(t_phase);
     result.iterations += iterations;
     t_phase = Clock::now();
-    const int nb = detectBranches(s, h, p);
+    const int nb = detectBranches(s, h, detection);
     const int nbr = selectBridgePoints(s, h);
     const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
     const int nr = removeStraySamples(s, h);

@@ -157,7 +157,8 @@ options()
                            "support of the density weights (Section 4.3), as a ratio of h0",
                            &S::setDensityRadiusRatio, &S::getDensityRadiusRatio));
     t.push_back(integerOption("--sigma-k",
-                              "K: sigma (Eq. 2) is smoothed over the K nearest samples",
+                              "K: sigma (Eq. 2) is smoothed over the K nearest samples "
+                              "(up to 2K where --min-samples adds samples)",
                               &S::setSigmaSmoothingK, &S::getSigmaSmoothingK));
     t.push_back(realOption("--branch-threshold",
                            "smoothed sigma above which a sample is a branch candidate, in (1/3, 1)",

@@ -4,10 +4,13 @@
  * and a row whose cells agree with each other; a killed run and bad options are reported.
  * No timing is asserted: the machine's speed is not the program's property.
  */
+#include <pcl_l1skeleton/parameters.h>
+
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -158,7 +161,12 @@ TEST(BenchTool, PrintsTheHeaderAndAConsistentRow)
   EXPECT_LE(phases, number(cell("core s")) + 0.006);
   EXPECT_GE(number(cell("stages")), 1.0);
   EXPECT_GE(number(cell("iterations")), number(cell("stages")));
-  EXPECT_EQ(cell("samples"), "300") << "max(5% of 2000, min_sample_count 300)";
+  const pcl::l1skeleton::Parameters defaults;
+  const long expected_samples = std::min(
+      2000L, std::max(std::lround(defaults.sample_ratio * 2000.0),
+                      static_cast<long>(defaults.min_sample_count)));
+  EXPECT_EQ(cell("samples"), std::to_string(expected_samples))
+      << "max(5% of 2000, min_sample_count), at most the 2000 points";
   const double peak_mib = number(cell("peak MiB"));
   EXPECT_GT(peak_mib, 0.0);
   EXPECT_NEAR(number(cell("bytes/point")), peak_mib * 1024.0 * 1024.0 / 2000.0,

@@ -266,7 +266,8 @@ TEST_F(CliOptions, SamplingAndStageOptionsShowInTheProgress)
     return lines;
   };
   expect_stages({"--samples", "200", "--max-iterations", "4", "--max-stages", "2"}, 200, 2, 4);
-  expect_stages({"--sample-ratio", "0.3", "--max-stages", "1"}, 450, 1, 30);
+  // The default minimum (more than this cloud's 1500 points) would hide the ratio.
+  expect_stages({"--sample-ratio", "0.3", "--min-samples", "1", "--max-stages", "1"}, 450, 1, 30);
   expect_stages({"--sample-ratio=0.001", "--min-samples=12", "--max-stages=2"}, 12, 2, 30);
 
   // h0 given, and its growth: h_k = h0 (1 + k growth).
@@ -296,7 +297,7 @@ TEST_F(CliOptions, EveryAlgorithmOptionChangesTheSkeleton)
   EXPECT_TRUE(skeletonWith({"--quiet"}).second == base) << "two runs differ";
 
   const std::vector<std::vector<std::string>> changing = {
-      {"--samples", "50"},       {"--seed", "5"},
+      {"--samples", "50"},
       {"--no-recentering"},      {"--no-density"},
       {"--attraction", "gaussian"}, {"--mu", "0.2"},
       {"--sigma-k", "8"},        {"--branch-threshold", "0.8"},
@@ -310,6 +311,13 @@ TEST_F(CliOptions, EveryAlgorithmOptionChangesTheSkeleton)
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(bytes != base) << "the same skeleton as without the option";
   }
+  // The seed draws the samples; the default minimum takes all of this small cloud's points,
+  // so the seed is compared where the samples are a subset.
+  const auto [seed0_run, seed0] = skeletonWith({"--quiet", "--samples", "300"});
+  const auto [seed5_run, seed5] = skeletonWith({"--quiet", "--samples", "300", "--seed", "5"});
+  ASSERT_EQ(seed0_run.exit_code, 0) << seed0_run.err;
+  ASSERT_EQ(seed5_run.exit_code, 0) << seed5_run.err;
+  EXPECT_TRUE(seed5 != seed0) << "--seed did not change the skeleton";
 }
 
 TEST_F(CliOptions, SpellingsAndThreadsDoNotChangeTheSkeleton)

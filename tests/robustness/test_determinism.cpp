@@ -33,6 +33,9 @@ runWith(const Cloud::ConstPtr& cloud, int threads, bool kdtree, std::uint64_t se
   pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
   skel.setInputCloud(cloud);
   skel.setSeed(seed);
+  // Fewer samples than the 1500 points (the default minimum would take them all), so that
+  // the seed draws a subset and the comparison of seeds below means something.
+  skel.setMinSampleCount(300);
   skel.setNumberOfThreads(threads);
   if (kdtree)
     skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());

@@ -54,8 +54,8 @@ tubeCloud(std::size_t n)
   return robust::toCloud(robust::scanOf(robust::straightTube(kLength, kRadius), n));
 }
 
-/** \brief The bounded configuration: 300 samples (what the defaults draw from a small
- *  cloud), 8 stages of at most 10 iterations, h_d = h0 / 10 (the default is h0 / 2). */
+/** \brief The bounded configuration: 300 samples (a sixth of what the defaults draw from
+ *  a small cloud), 8 stages of at most 10 iterations, h_d = h0 / 10 (the default is h0 / 2). */
 void
 boundWork(pcl::L1MedialSkeleton<pcl::PointXYZ>& skel, int threads)
 {

@@ -160,7 +160,8 @@ public:
     return params_.density_radius_ratio;
   }
 
-  /** \brief K: sigma is smoothed over the K nearest samples before branch detection. Default 5. */
+  /** \brief K: sigma is smoothed over the K nearest samples before branch detection. Default 5;
+   *  where the minimum sample count adds samples, up to 2K (pcl::l1skeleton::sigmaSmoothingK). */
   inline void
   setSigmaSmoothingK(int k)
   {
@@ -233,7 +234,8 @@ public:
     return params_.sample_ratio;
   }
 
-  /** \brief Lower bound on the number of samples drawn by ratio (capped by the input size). */
+  /** \brief Lower bound on the number of samples drawn by ratio (capped by the input size).
+   *  Default 2000: it raises the paper's 5% below 40,000 points. */
   inline void
   setMinSampleCount(int count)
   {

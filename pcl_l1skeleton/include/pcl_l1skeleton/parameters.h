@@ -36,7 +36,9 @@ struct Parameters
   double growth_ratio = 0.5;
   /** \brief Support of the density weights as a ratio of h0: h_d = density_radius_ratio * h0. */
   double density_radius_ratio = 0.5;
-  /** \brief K of Section 4.2: sigma is smoothed over the K nearest samples (5). */
+  /** \brief K of Section 4.2: sigma is smoothed over the K nearest samples (5), at the
+   *  paper's sample ratio; where min_sample_count adds samples, K grows with them, up to
+   *  twice this (sigmaSmoothingK). */
   int sigma_smoothing_k = 5;
   /** \brief Smoothed sigma above which a sample is a branch candidate (0.9). */
   double branch_threshold = 0.9;
@@ -50,8 +52,10 @@ struct Parameters
   /** \brief Fraction of the input drawn as samples when sample_count is 0 (5%, Fig. 5). */
   double sample_ratio = 0.05;
   /** \brief Lower bound on the number of samples when the ratio gives fewer (never more
-   *  than the input). Small clouds need enough samples to trace branches at all. */
-  int min_sample_count = 300;
+   *  than the input); it matters below 40,000 points. A skeleton needs samples along every
+   *  branch and across the sparse side of a scan whatever the number of points: with 5% of
+   *  20,000 points (1000), nonuniform and one-view scans lose their thin or sparse parts. */
+  int min_sample_count = 2000;
   /** \brief Cap on the contraction iterations at one neighbourhood size. */
   int max_iterations_per_stage = 30;
   /** \brief A stage has converged when the mean movement of the contracting samples in one

@@ -1,0 +1,35 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#include <pcl_l1skeleton/common/sample_budget.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+std::size_t
+sampleCount(const Parameters& p, std::size_t points)
+{
+  if (p.sample_count > 0)
+    return std::min(static_cast<std::size_t>(p.sample_count), points);
+  const auto by_ratio =
+      static_cast<std::size_t>(std::llround(p.sample_ratio * static_cast<double>(points)));
+  const auto minimum = std::min(static_cast<std::size_t>(std::max(p.min_sample_count, 0)), points);
+  return std::min(std::max(by_ratio, minimum), points);
+}
+
+int
+sigmaSmoothingK(const Parameters& p, std::size_t samples, std::size_t points)
+{
+  const double by_ratio = p.sample_ratio * static_cast<double>(points);
+  if (p.sample_count > 0 || !(by_ratio > 0.0) || static_cast<double>(samples) <= by_ratio)
+    return p.sigma_smoothing_k;
+  const double grown = std::round(p.sigma_smoothing_k * static_cast<double>(samples) / by_ratio);
+  return static_cast<int>(std::min(grown, 2.0 * p.sigma_smoothing_k));
+}
+
+} // namespace l1skeleton
+} // namespace pcl
