@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace
 {
 using pcl::l1skeleton::Parameters;
@@ -48,6 +50,10 @@ TEST(SigmaSmoothingK, GrowsWithTheSamplesTheMinimumAdds)
   Parameters k8 = budget(2000);
   k8.sigma_smoothing_k = 8;
   EXPECT_EQ(sigmaSmoothingK(k8, 2000, 20000), 16);
+  // The largest K a user may set: twice it does not fit in an int, so K stays at most that.
+  Parameters huge = budget(2000);
+  huge.sigma_smoothing_k = std::numeric_limits<int>::max();
+  EXPECT_EQ(sigmaSmoothingK(huge, 2000, 20000), std::numeric_limits<int>::max());
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pcl
 {
@@ -28,7 +29,10 @@ sigmaSmoothingK(const Parameters& p, std::size_t samples, std::size_t points)
   if (p.sample_count > 0 || !(by_ratio > 0.0) || static_cast<double>(samples) <= by_ratio)
     return p.sigma_smoothing_k;
   const double grown = std::round(p.sigma_smoothing_k * static_cast<double>(samples) / by_ratio);
-  return static_cast<int>(std::min(grown, 2.0 * p.sigma_smoothing_k));
+  // In double, and within int: twice a K near INT_MAX does not fit.
+  const double cap = std::min(2.0 * p.sigma_smoothing_k,
+                              static_cast<double>(std::numeric_limits<int>::max()));
+  return static_cast<int>(std::min(grown, cap));
 }
 
 } // namespace l1skeleton
