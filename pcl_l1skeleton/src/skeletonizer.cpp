@@ -203,7 +203,7 @@ skeletonize(const Points& q,
   // Branch detection smooths sigma over as much of the surface as the paper's K does at its
   // ratio, however many samples the minimum adds.
   Parameters detection = p;
-  detection.sigma_smoothing_k = sigmaSmoothingK(p, m, q.size());
+  detection.sigma_smoothing_k = sigmaSmoothingK(p, q.size());
   Points start;
   for (const int j : drawSamples(q.size(), m, p.seed))
     start.push_back(q[static_cast<std::size_t>(j)]);

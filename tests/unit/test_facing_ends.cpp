@@ -25,6 +25,7 @@ using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::joinFacingEnds;
 using pcl::l1skeleton::NodeScales;
+using unit::addArc;
 using unit::addChain;
 using unit::kPi;
 
@@ -187,16 +188,9 @@ TEST(JoinFacingEnds, OneJoinPerPairOfComponentsShortestFirst)
   // shorter gap joins the arcs, and the other then closes the ring, whose way round (about
   // 6) is far more than 6 scales (0.9) and 4 times the gap.
   Graph g;
-  const auto arc = [&](int from, int to) { // node angles from..to degrees, step 5
-    const int first = static_cast<int>(g.nodes.size());
-    for (int d = from; d <= to; d += 5)
-      g.nodes.emplace_back(std::cos(d * kPi / 180.0), std::sin(d * kPi / 180.0), 0.0);
-    for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
-      g.edges.push_back({i - 1, i});
-    return first;
-  };
-  const int a = arc(0, 170);   // ends at 0 and 170 degrees
-  const int b = arc(180, 345); // ends at 180 and 345: gaps of 10 (170-180) and 15 (345-360)
+  // Ends at 0 and 170 degrees, and at 180 and 345: gaps of 10 (170-180) and 15 (345-360).
+  const int a = addArc(g, 1.0, 0, 170, 5);
+  const int b = addArc(g, 1.0, 180, 345, 5);
   const int a_last = b - 1, b_last = static_cast<int>(g.nodes.size()) - 1;
   ASSERT_EQ(components(g), 2);
   EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 2);
@@ -211,10 +205,7 @@ Graph
 arcGraph(double r, int from, int to)
 {
   Graph g;
-  for (int d = from; d <= to; d += 10)
-    g.nodes.emplace_back(r * std::cos(d * kPi / 180.0), r * std::sin(d * kPi / 180.0), 0.0);
-  for (int i = 1; i < static_cast<int>(g.nodes.size()); ++i)
-    g.edges.push_back({i - 1, i});
+  addArc(g, r, from, to, 10);
   return g;
 }
 

@@ -28,6 +28,7 @@ using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::InsideTest;
 using pcl::l1skeleton::NodeScales;
 using pcl::l1skeleton::Points;
+using unit::addArc;
 using unit::addChain;
 using unit::kPi;
 
@@ -77,15 +78,8 @@ Graph
 ringInThreePieces()
 {
   Graph g;
-  for (int piece = 0; piece < 3; ++piece) {
-    const int first = static_cast<int>(g.nodes.size());
-    for (int k = 2; k < 24; ++k) {
-      const double a = (24 * piece + k) * 5.0 * kPi / 180.0;
-      g.nodes.emplace_back(std::cos(a), std::sin(a), 0.0);
-    }
-    for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
-      g.edges.push_back({i - 1, i});
-  }
+  for (int piece = 0; piece < 3; ++piece)
+    addArc(g, 1.0, 120 * piece + 10, 120 * piece + 115, 5);
   return g;
 }
 

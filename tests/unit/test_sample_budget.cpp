@@ -38,22 +38,22 @@ TEST(SampleCount, RatioMinimumAndExplicitCount)
 TEST(SigmaSmoothingK, GrowsWithTheSamplesTheMinimumAdds)
 {
   // 5% of 100000 = 5000 samples: the paper's K.
-  EXPECT_EQ(sigmaSmoothingK(budget(2000), 5000, 100000), 5);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000), 100000), 5);
   // 30000 points: 1500 by ratio, 2000 drawn: 5 * 2000 / 1500 = 6.67, rounded to 7.
-  EXPECT_EQ(sigmaSmoothingK(budget(2000), 2000, 30000), 7);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000), 30000), 7);
   // 20000 points: twice the ratio's samples, twice K.
-  EXPECT_EQ(sigmaSmoothingK(budget(2000), 2000, 20000), 10);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000), 20000), 10);
   // 5000 points: 8 times the ratio's 250, but at most twice K.
-  EXPECT_EQ(sigmaSmoothingK(budget(2000), 2000, 5000), 10);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000), 5000), 10);
   // An explicit sample count keeps K as given.
-  EXPECT_EQ(sigmaSmoothingK(budget(2000, 2000), 2000, 20000), 5);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000, 2000), 20000), 5);
   Parameters k8 = budget(2000);
   k8.sigma_smoothing_k = 8;
-  EXPECT_EQ(sigmaSmoothingK(k8, 2000, 20000), 16);
+  EXPECT_EQ(sigmaSmoothingK(k8, 20000), 16);
   // The largest K a user may set: twice it does not fit in an int, so K stays at most that.
   Parameters huge = budget(2000);
   huge.sigma_smoothing_k = std::numeric_limits<int>::max();
-  EXPECT_EQ(sigmaSmoothingK(huge, 2000, 20000), std::numeric_limits<int>::max());
+  EXPECT_EQ(sigmaSmoothingK(huge, 20000), std::numeric_limits<int>::max());
 }
 
 } // namespace

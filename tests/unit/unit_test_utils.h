@@ -183,4 +183,19 @@ addChain(pcl::l1skeleton::Graph& g, const Eigen::Vector3d& a, const Eigen::Vecto
   return first;
 }
 
+/** \brief Append to g an arc of the circle of radius r about the origin in the xy plane:
+ *  nodes at from_deg, from_deg + step_deg, ... up to to_deg degrees, with an edge between
+ *  consecutive nodes.
+ * \return the index of its first node (at from_deg) */
+inline int
+addArc(pcl::l1skeleton::Graph& g, double r, int from_deg, int to_deg, int step_deg)
+{
+  const int first = static_cast<int>(g.nodes.size());
+  for (int d = from_deg; d <= to_deg; d += step_deg)
+    g.nodes.emplace_back(r * std::cos(d * kPi / 180.0), r * std::sin(d * kPi / 180.0), 0.0);
+  for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
+    g.edges.push_back({i - 1, i});
+  return first;
+}
+
 } // namespace unit

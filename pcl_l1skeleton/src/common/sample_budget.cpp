@@ -23,12 +23,13 @@ sampleCount(const Parameters& p, std::size_t points)
 }
 
 int
-sigmaSmoothingK(const Parameters& p, std::size_t samples, std::size_t points)
+sigmaSmoothingK(const Parameters& p, std::size_t points)
 {
   const double by_ratio = p.sample_ratio * static_cast<double>(points);
-  if (p.sample_count > 0 || !(by_ratio > 0.0) || static_cast<double>(samples) <= by_ratio)
+  const auto samples = static_cast<double>(sampleCount(p, points));
+  if (p.sample_count > 0 || !(by_ratio > 0.0) || samples <= by_ratio)
     return p.sigma_smoothing_k;
-  const double grown = std::round(p.sigma_smoothing_k * static_cast<double>(samples) / by_ratio);
+  const double grown = std::round(p.sigma_smoothing_k * samples / by_ratio);
   // In double, and within int: twice a K near INT_MAX does not fit.
   const double cap = std::min(2.0 * p.sigma_smoothing_k,
                               static_cast<double>(std::numeric_limits<int>::max()));

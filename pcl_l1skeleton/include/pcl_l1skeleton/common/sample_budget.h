@@ -17,9 +17,9 @@ namespace l1skeleton
 std::size_t
 sampleCount(const Parameters& params, std::size_t points);
 
-/** \brief K of Section 4.2 for a given number of samples: sigma is smoothed over the K
- *  nearest samples, an area of the surface that shrinks as samples get denser. When
- *  min_sample_count raises the samples above sample_ratio of the points, K grows in
+/** \brief K of Section 4.2 for the samples drawn from a cloud (sampleCount): sigma is
+ *  smoothed over the K nearest samples, an area of the surface that shrinks as samples get
+ *  denser. When min_sample_count raises the samples above sample_ratio of the points, K grows in
  *  proportion (rounded), so that sigma is smoothed over the area the paper's K covers at
  *  its ratio, at most twice sigma_smoothing_k. Otherwise sigma_smoothing_k.
  *
@@ -27,10 +27,9 @@ sampleCount(const Parameters& params, std::size_t points);
  *  K = 10 passes more clean and noisy cases than K = 5; at 5,000 points (the minimum draws
  *  8 times the ratio's samples) K = 10 passes more cases than K = 40.
  * \param[in] params the parameters
- * \param[in] samples the samples drawn (sampleCount)
  * \param[in] points the points of the cloud */
 int
-sigmaSmoothingK(const Parameters& params, std::size_t samples, std::size_t points);
+sigmaSmoothingK(const Parameters& params, std::size_t points);
 
 } // namespace l1skeleton
 } // namespace pcl
