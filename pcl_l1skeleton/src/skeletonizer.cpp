@@ -282,7 +282,7 @@ skeletonize(const Points& q,
     limit[v] = kOutlierRadiusFactor * scales.radius[v] + 0.5 * h0;
   const std::vector<int> node_of_point = assignPointsToNodes(q, g.nodes, limit, 0.5 * h0, p.threads);
   std::vector<Edge> candidates = g.edges;
-  for (const auto& c : surfaceContacts(q, search, node_of_point, p.density_radius_ratio * h0, p.threads))
+  for (const auto& c : surfaceContacts(q, node_of_point, p.density_radius_ratio * h0, p.threads))
     if (c.count >= kMinContacts)
       candidates.push_back(c.nodes);
   // A hole smaller than the neighbourhood it formed in cannot be told from the gap that

@@ -5,7 +5,6 @@
  * nearest node within that node's limit, and each pair of nodes counts the pairs of their
  * points closer than eps, whatever the thread count.
  */
-#include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
 
 #include "unit/unit_test_utils.h"
@@ -58,9 +57,8 @@ TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
         ++want[{std::min(a, b), std::max(a, b)}];
     }
   ASSERT_GT(want.size(), 20u);
-  const pcl::l1skeleton::GridSearch search(points, eps / 4.0);
   for (const int threads : {1, 2, 4}) {
-    const auto got = pcl::l1skeleton::surfaceContacts(points, search, node_of, eps, threads);
+    const auto got = pcl::l1skeleton::surfaceContacts(points, node_of, eps, threads);
     ASSERT_EQ(got.size(), want.size()) << threads;
     auto w = want.begin();
     for (const auto& c : got) {

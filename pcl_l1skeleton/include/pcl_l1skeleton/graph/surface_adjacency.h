@@ -3,7 +3,6 @@
  */
 #pragma once
 
-#include <pcl_l1skeleton/common/neighbor_search.h>
 #include <pcl_l1skeleton/common/point_types.h>
 
 #include <vector>
@@ -38,15 +37,15 @@ struct NodeContact
  *  counted. Two skeleton nodes are connected in the shape exactly when the surface parts
  *  they stand for touch, so these contacts give the skeleton's connectivity from the data
  *  itself, even where tracing and bridges left gaps.
+ * The scan uses a grid of its own over the points (not an injected search): it is one
+ * fixed-radius query per input point, the largest such pass after the density weights.
  * \param[in] points input points
- * \param[in] search radius search over points
  * \param[in] node_of_point per input point its node or -1 (assignPointsToNodes)
  * \param[in] eps contact distance between input points
  * \param[in] threads number of threads (0: all); the result does not depend on it
  * \return the contacts, sorted by node pair */
 std::vector<NodeContact>
 surfaceContacts(const Points& points,
-                const NeighborSearch& search,
                 const std::vector<int>& node_of_point,
                 double eps,
                 int threads);
