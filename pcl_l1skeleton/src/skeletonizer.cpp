@@ -193,7 +193,7 @@ skeletonize(const Points& q,
   auto t_phase = Clock::now();
   std::vector<double> weights =
       p.density_weighting
-          ? outlierSafeWeights(computeDensities(q, search, p.density_radius_ratio * h0, p.threads),
+          ? outlierSafeWeights(computeDensities(q, p.density_radius_ratio * h0, p.threads),
                                kDensityFloorRatio)
           : std::vector<double>{};
   result.times.density = seconds(t_phase);

@@ -1,11 +1,11 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
- * Density weights of Section 4.3 against a naive double loop over all point pairs, their
- * independence of the thread count and of the search used; the outlier-safe weights
+ * Density weights of Section 4.3 against a naive double loop over all point pairs (within
+ * the rounding of single precision), their independence of the thread count; the
+ * outlier-safe weights
  * against their piecewise formula (continuity at d_ref, the median, scaling).
  */
-#include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/contraction/density_weights.h>
 
 #include "unit/unit_test_utils.h"
@@ -20,10 +20,8 @@ namespace
 {
 using pcl::l1skeleton::computeDensities;
 using pcl::l1skeleton::computeDensityWeights;
-using pcl::l1skeleton::GridSearch;
 using pcl::l1skeleton::outlierSafeWeights;
 using pcl::l1skeleton::Points;
-using unit::BruteForceSearch;
 using unit::Random;
 
 // d_j = 1 + sum over j' != j with |q_j - q_j'| <= h_d of exp(-r^2 / (h_d/2)^2), written out.
@@ -40,6 +38,21 @@ naiveDensities(const Points& q, double h_d)
         d[j] += std::exp(-(r * r) / ((h_d / 2.0) * (h_d / 2.0)));
     }
   return d;
+}
+
+// The densities are summed in single precision from coordinates rounded to 2^-24 of the
+// cloud's extent: a term theta(r) moves by at most 1.72 / h_d times the error of r (the
+// largest slope of theta), which bounds the relative error of d_j by a few 1e-7 times
+// extent / h_d.
+double
+tolerance(const Points& q, double h_d)
+{
+  Eigen::Vector3d lo = q[0], hi = q[0];
+  for (const auto& p : q) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 1e-6 * std::max(1.0, (hi - lo).maxCoeff() / h_d);
 }
 
 // A cloud of uneven density: a dense cluster, a sparse box and a few isolated points.
@@ -66,13 +79,13 @@ TEST(DensityWeights, DensitiesMatchTheNaiveDoubleLoop)
       for (const double h_d : {0.01, 0.08, 0.3}) {
         const Points q = unevenCloud(n, seed);
         const std::vector<double> expected = naiveDensities(q, h_d);
-        const GridSearch search(q, 0.02);
-        const std::vector<double> d = computeDensities(q, search, h_d, 1);
-        const std::vector<double> w = computeDensityWeights(q, search, h_d, 1);
+        const std::vector<double> d = computeDensities(q, h_d, 1);
+        const std::vector<double> w = computeDensityWeights(q, h_d, 1);
+        const double tol = tolerance(q, h_d);
         ASSERT_EQ(d.size(), q.size());
         ASSERT_EQ(w.size(), q.size());
         for (std::size_t j = 0; j < q.size(); ++j) {
-          ASSERT_NEAR(d[j], expected[j], 1e-12 * expected[j]) << "point " << j;
+          ASSERT_NEAR(d[j], expected[j], tol * expected[j]) << "point " << j;
           EXPECT_DOUBLE_EQ(w[j], 1.0 / d[j]);
           EXPECT_GT(w[j], 0.0);
           EXPECT_LE(w[j], 1.0);
@@ -87,34 +100,31 @@ TEST(DensityWeights, CoincidentPointsCountEachOtherButNotThemselves)
 {
   // Three copies of one point and a lone point: each copy has two neighbours at r = 0.
   const Points q = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}};
-  const BruteForceSearch search(q);
-  const std::vector<double> d = computeDensities(q, search, 0.5, 1);
+  const std::vector<double> d = computeDensities(q, 0.5, 1);
   EXPECT_DOUBLE_EQ(d[0], 3.0);
   EXPECT_DOUBLE_EQ(d[1], 3.0);
   EXPECT_DOUBLE_EQ(d[2], 3.0);
   EXPECT_DOUBLE_EQ(d[3], 1.0);
   // A neighbour exactly at h_d is inside (inclusive radius) with theta = exp(-4).
   const Points pair = {{0, 0, 0}, {0.5, 0, 0}};
-  const BruteForceSearch pair_search(pair);
-  const std::vector<double> dp = computeDensities(pair, pair_search, 0.5, 1);
-  EXPECT_DOUBLE_EQ(dp[0], 1.0 + std::exp(-4.0));
-  EXPECT_DOUBLE_EQ(dp[1], 1.0 + std::exp(-4.0));
-  EXPECT_TRUE(computeDensities({}, pair_search, 0.5, 1).empty());
+  const std::vector<double> dp = computeDensities(pair, 0.5, 1);
+  EXPECT_NEAR(dp[0], 1.0 + std::exp(-4.0), 1e-6);
+  EXPECT_NEAR(dp[1], 1.0 + std::exp(-4.0), 1e-6);
+  EXPECT_TRUE(computeDensities({}, 0.5, 1).empty());
+  // A non-finite point has no neighbour and is no one's.
+  const Points with_nan = {{0, 0, 0}, {0.1, 0, 0}, {std::nan(""), 0, 0}};
+  const std::vector<double> dn = computeDensities(with_nan, 0.5, 1);
+  EXPECT_NEAR(dn[0], 1.0 + std::exp(-0.16), 1e-6);
+  EXPECT_EQ(dn[2], 1.0);
 }
 
-TEST(DensityWeights, ResultDoesNotDependOnThreadsOrSearch)
+TEST(DensityWeights, ResultDoesNotDependOnThreads)
 {
   // Above the size at which the loop runs in parallel.
   const Points q = unevenCloud(1500, 7);
-  const GridSearch grid(q, 0.01);
-  const BruteForceSearch brute(q);
-  const std::vector<double> one = computeDensities(q, grid, 0.05, 1);
+  const std::vector<double> one = computeDensities(q, 0.05, 1);
   for (const int threads : {2, 4, 0})
-    EXPECT_EQ(computeDensities(q, grid, 0.05, threads), one) << threads << " threads";
-  // Another search returns the neighbours in another order: equal up to rounding.
-  const std::vector<double> other = computeDensities(q, brute, 0.05, 2);
-  for (std::size_t j = 0; j < q.size(); ++j)
-    ASSERT_NEAR(other[j], one[j], 1e-12 * one[j]);
+    EXPECT_EQ(computeDensities(q, 0.05, threads), one) << threads << " threads";
 }
 
 // The piecewise formula of the header, with the median of an odd-sized list.

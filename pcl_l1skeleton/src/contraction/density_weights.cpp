@@ -4,18 +4,26 @@
 #include <pcl_l1skeleton/contraction/density_weights.h>
 #include <pcl_l1skeleton/common/parallel.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
-#include <pcl_l1skeleton/contraction/kernel.h>
+#include <pcl_l1skeleton/contraction/packed_cloud.h>
+#include <pcl_l1skeleton/contraction/packed_kernels.h>
 
 #include <algorithm>
+
+namespace
+{
+// Cells of the density grid, as a fraction of h_d: rows clipped to the ball then read
+// little more than the ball itself.
+constexpr double kDensityCellRatio = 0.5;
+} // namespace
 
 namespace pcl
 {
 namespace l1skeleton
 {
 std::vector<double>
-computeDensityWeights(const Points& points, const NeighborSearch& search, double h_d, int threads)
+computeDensityWeights(const Points& points, double h_d, int threads)
 {
-  std::vector<double> weights = computeDensities(points, search, h_d, threads);
+  std::vector<double> weights = computeDensities(points, h_d, threads);
   for (auto& w : weights)
     w = 1.0 / w;
   return weights;
@@ -39,33 +47,29 @@ outlierSafeWeights(const std::vector<double>& densities, double floor_ratio)
 }
 
 std::vector<double>
-computeDensities(const Points& points, const NeighborSearch& search, double h_d, int threads)
+computeDensities(const Points& points, double h_d, int threads)
 {
-  std::vector<double> weights(points.size(), 1.0);
-  // Visit the points cell by cell: consecutive queries then read the same part of the
-  // search structure, which stays in cache. Each density is computed alone, so the order
-  // changes no value.
-  const std::vector<int> order = cellOrder(points, h_d);
-  const auto n = static_cast<std::ptrdiff_t>(order.size());
+  std::vector<double> densities(points.size(), 1.0);
+  // The points in single precision and in the cell order of a grid, as the contraction
+  // reads them: each density is one pass over a few contiguous runs, eight entries per
+  // instruction, and consecutive points (in cell order) read the same runs from cache.
+  PackedCloud cloud;
+  cloud.build(points, {}, kDensityCellRatio * h_d);
+  const auto n = static_cast<std::ptrdiff_t>(cloud.size());
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads) if (n > 1000)
   {
-    std::vector<int> idx;
-    std::vector<double> d2;
+    std::vector<UniformGrid::Run> runs;
 #pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t o = 0; o < n; ++o) {
-      const int j = order[static_cast<std::size_t>(o)];
-      const auto& q = points[static_cast<std::size_t>(j)];
-      search.radiusSearch(q, h_d, idx, d2);
-      double density = 1.0;
-      for (std::size_t k = 0; k < idx.size(); ++k)
-        if (idx[k] != j) // the point itself is not its own neighbour (j' != j)
-          density += theta(d2[k], h_d);
-      weights[static_cast<std::size_t>(j)] = density;
+    for (std::ptrdiff_t s = 0; s < n; ++s) {
+      const auto j = static_cast<std::size_t>(cloud.index()[s]);
+      cloud.grid().radiusRuns(points[j], h_d, runs);
+      // The sum includes the point's own entry, theta(0) = 1: the 1 + of d_j.
+      densities[j] = packedThetaSum(cloud, runs, points[j], h_d);
     }
   }
-  return weights;
+  return densities;
 }
 
 } // namespace l1skeleton

@@ -271,6 +271,23 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx,
   *count = c;
 }
 
+// sum theta(|d|) over the entries within h (the query's own entry, d = 0, adds exactly 1).
+PCL_L1SKELETON_KERNEL_CLONES float
+thetaLoop(const float* px, const float* py, const float* pz, const UniformGrid::Run* runs,
+          std::size_t num_runs, const float q[3], float k, float h2)
+{
+  V8f sum{};
+  const float* const fields[3] = {px, py, pz};
+  const float pads[3] = {kFarAway, kFarAway, kFarAway};
+  forEachBlock(fields, pads, nullptr, 0, runs, num_runs, [&](const V8f (&v)[3], V8i) {
+    const V8f dx = v[0] - q[0], dy = v[1] - q[1], dz = v[2] - q[2];
+    const V8f d2 = dx * dx + dy * dy + dz * dz;
+    const V8f t = negExp8(d2 * k);
+    sum += d2 <= h2 ? t : splat(0.0f);
+  });
+  return sumLanes(sum);
+}
+
 // The query in the cloud's frame and the constants of theta and of the guarded distance,
 // in single precision.
 struct Query
@@ -346,6 +363,16 @@ packedSampleSums(const PackedCloud& samples,
   out.total = sums[9] / (s * s);
   out.neighbors = count;
   return out;
+}
+
+double
+packedThetaSum(const PackedCloud& cloud,
+               const std::vector<UniformGrid::Run>& runs,
+               const Eigen::Vector3d& x,
+               double h)
+{
+  const Query q = makeQuery(cloud, x, h);
+  return thetaLoop(cloud.x(), cloud.y(), cloud.z(), runs.data(), runs.size(), q.q, q.k, q.h2);
 }
 
 } // namespace l1skeleton

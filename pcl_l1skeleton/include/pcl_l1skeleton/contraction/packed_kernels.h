@@ -79,5 +79,14 @@ packedSampleSums(const PackedCloud& samples,
                  int skip,
                  double h);
 
+/** \brief sum_j theta(|q_j - x|) over the entries of the given runs within h of x, in
+ *  single precision: the local density of Section 4.3 at x (an entry at x itself adds
+ *  theta(0) = 1 exactly). Stored weights are not used. */
+double
+packedThetaSum(const PackedCloud& cloud,
+               const std::vector<UniformGrid::Run>& runs,
+               const Eigen::Vector3d& x,
+               double h);
+
 } // namespace l1skeleton
 } // namespace pcl
