@@ -342,12 +342,15 @@ TEST(UniformGrid, RunsOnlyGivesTheSameRunsAndKeepsNoPoints)
   }
 }
 
-TEST(UniformGrid, CellOrderVisitsEachFinitePointOnceCellByCell)
+// The cell order that the per-point passes (density weights, surface contacts) walk.
+TEST(UniformGrid, SortedIndicesVisitEachFinitePointOnceCellByCell)
 {
   Points points = unit::boxCloud(800, 0.0, 1.0, 71);
   points[3] = Eigen::Vector3d(kNaN, kNaN, kNaN);
   const double cell = 0.2;
-  const std::vector<int> order = pcl::l1skeleton::cellOrder(points, cell);
+  UniformGrid grid;
+  grid.buildRunsOnly(points, cell);
+  const std::vector<int>& order = grid.sortedIndices();
   ASSERT_EQ(order.size(), points.size() - 1);
   std::vector<int> sorted = order;
   std::sort(sorted.begin(), sorted.end());

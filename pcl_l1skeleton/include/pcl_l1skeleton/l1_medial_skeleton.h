@@ -83,9 +83,13 @@ public:
   /** \brief Provide the search method used for neighbourhood queries over the input cloud
    *  (for instance a pcl::search::KdTree or pcl::search::Octree). compute() calls its
    *  setInputCloud with the input and the indices.
+   *  It answers the queries of the stage set-up (neighbourhood sizes), the graph phase
+   *  (local radii, inside tests, tips) and the re-centering. The passes that query around
+   *  every input point or sample, many times over (density weights, contraction, surface
+   *  contacts), read grids of the method's own, whatever search is given.
    *  When none is given, compute() uses the library's own search: uniform grids over a
    *  double-precision copy of the points, which return exactly the same neighbours as a
-   *  KdTree and are several times faster for the fixed-radius queries of the contraction. */
+   *  KdTree and are several times faster for fixed-radius queries. */
   inline void
   setSearchMethod(const KdTreePtr& tree)
   {

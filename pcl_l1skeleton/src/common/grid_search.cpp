@@ -19,8 +19,8 @@ GridSearch::level(int k) const
 {
   std::call_once(built_[static_cast<std::size_t>(k)], [&] {
     auto grid = std::make_unique<UniformGrid>();
-    // Level 0 answers the per-point queries (density weights, surface contacts, nearest
-    // points): its coordinates are kept in cell order. Coarser levels answer a few large
+    // Level 0 answers the many small queries (k-nearest points, local radii, re-centering):
+    // its coordinates are kept in cell order. Coarser levels answer a few large
     // queries per stage and read the points through their index, 24 bytes per point less.
     grid->buildView(points_, std::ldexp(base_cell_, k), k == 0);
     grids_[static_cast<std::size_t>(k)] = std::move(grid);

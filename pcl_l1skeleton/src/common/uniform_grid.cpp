@@ -331,13 +331,5 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
   }
 }
 
-std::vector<int>
-cellOrder(const Points& points, double cell_size)
-{
-  UniformGrid grid;
-  grid.buildRunsOnly(points, cell_size);
-  return grid.sortedIndices();
-}
-
 } // namespace l1skeleton
 } // namespace pcl

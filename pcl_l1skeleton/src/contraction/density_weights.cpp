@@ -9,6 +9,10 @@
 
 #include <algorithm>
 
+namespace pcl
+{
+namespace l1skeleton
+{
 namespace
 {
 // Cells of the density grid, as a fraction of h_d: rows clipped to the ball then read
@@ -16,10 +20,6 @@ namespace
 constexpr double kDensityCellRatio = 0.5;
 } // namespace
 
-namespace pcl
-{
-namespace l1skeleton
-{
 std::vector<double>
 computeDensityWeights(const Points& points, double h_d, int threads)
 {

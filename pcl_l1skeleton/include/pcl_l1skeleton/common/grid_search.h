@@ -22,7 +22,8 @@ namespace l1skeleton
  * cell that is at least r / 4, so it reads at most 9 x 9 rows of cells, about 3.3 times the
  * volume of its ball, whatever r is. Levels are
  * built on first use (under a lock) and reference the points without copying them; only
- * level 0, which answers the per-point queries, keeps a copy of them in cell order.
+ * level 0, which answers the many small queries (k-nearest points, local radii), keeps a
+ * copy of them in cell order.
  * \note All queries are const and safe from several threads at once.
  */
 class GridSearch : public NeighborSearch

@@ -148,11 +148,5 @@ private:
   std::vector<std::uint32_t> key_start_;
 };
 
-/** \brief The indices of the finite points, sorted by the cell of a uniform grid of the
- *  given size (ties by index): an order in which consecutive points are neighbours, for
- *  loops of per-point queries that should stay in cache. */
-std::vector<int>
-cellOrder(const Points& points, double cell_size);
-
 } // namespace l1skeleton
 } // namespace pcl
