@@ -157,8 +157,8 @@ forEachBlock(const float* const (&fields)[NF],
              std::size_t num_runs,
              Visit&& visit)
 {
-  float held[NF][2 * kLanes];
-  int held_index[2 * kLanes];
+  float held[NF][2 * kLanes] = {}; // zeroed: the fixed-length moves below read every slot
+  int held_index[2 * kLanes] = {};
   std::ptrdiff_t count = 0;
   V8f block[NF];
   for (std::size_t r = 0; r < num_runs; ++r) {
@@ -169,19 +169,27 @@ forEachBlock(const float* const (&fields)[NF],
         block[f] = load8(fields[f] + j);
       visit(block, index ? load8(index + j) : V8i{});
     }
-    for (; j < end; ++j, ++count) {
-      for (std::size_t f = 0; f < NF; ++f)
-        held[f][count] = fields[f][j];
-      held_index[count] = index ? index[j] : 0;
+    // The run's last entries (fewer than eight) join the held ones as one vector store
+    // each: a loop of count-many copies here compiled to a memmove call per field and run.
+    if (const std::ptrdiff_t rest = end - j; rest > 0) {
+      for (std::size_t f = 0; f < NF; ++f) {
+        const V8f v = loadTail(fields[f] + j, rest, 0.0f);
+        std::memcpy(held[f] + count, &v, sizeof v);
+      }
+      const V8i v = index ? loadTail(index + j, rest, 0) : V8i{};
+      std::memcpy(held_index + count, &v, sizeof v);
+      count += rest;
     }
     if (count >= kLanes) {
       for (std::size_t f = 0; f < NF; ++f)
         block[f] = load8(held[f]);
       visit(block, load8(held_index));
       count -= kLanes;
+      // All eight slots of the upper half move down (a fixed-length vector move), not just
+      // the count held there.
       for (std::size_t f = 0; f < NF; ++f)
-        std::copy_n(held[f] + kLanes, count, held[f]);
-      std::copy_n(held_index + kLanes, count, held_index);
+        std::memcpy(held[f], held[f] + kLanes, kLanes * sizeof(float));
+      std::memcpy(held_index, held_index + kLanes, kLanes * sizeof(int));
     }
   }
   if (count > 0) {
