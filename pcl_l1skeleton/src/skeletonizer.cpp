@@ -4,7 +4,6 @@
 #include <pcl_l1skeleton/branches/branch_growth.h>
 #include <pcl_l1skeleton/common/sample_budget.h>
 #include <pcl_l1skeleton/common/sample_state.h>
-#include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/density_weights.h>
 #include <pcl_l1skeleton/contraction/point_levels.h>
@@ -118,25 +117,38 @@ compact(const Graph& g, NodeScales& scales)
   return out;
 }
 
-std::vector<int>
-mapPointsToNodes(const Points& q, const Graph& g, const std::vector<double>& radius, double h0)
+// Limit of the distance from an input point to its node: farther, the point is an outlier.
+std::vector<double>
+outlierLimits(const std::vector<double>& radius, double h0)
 {
-  std::vector<int> map(q.size(), -1);
-  if (g.nodes.empty())
-    return map;
-  UniformGrid grid;
-  grid.build(g.nodes, h0);
-  std::vector<int> idx;
-  std::vector<double> d2;
-  for (std::size_t j = 0; j < q.size(); ++j) {
-    grid.nearestKSearch(q[j], 1, idx, d2);
-    if (idx.empty())
-      continue;
-    const double limit = kOutlierRadiusFactor * radius[static_cast<std::size_t>(idx[0])] + 0.5 * h0;
-    if (d2[0] <= limit * limit)
-      map[j] = idx[0];
+  std::vector<double> limit(radius.size());
+  for (std::size_t v = 0; v < radius.size(); ++v)
+    limit[v] = kOutlierRadiusFactor * radius[v] + 0.5 * h0;
+  return limit;
+}
+
+// Cell of the grid over the nodes in which every input point looks for its nearest node.
+// Any cell gives the same answer, not at the same cost. The nodes lie on curves about h0 / 2
+// apart, so most cells are empty, and a point's nearest node is about a node radius away,
+// farther where the skeleton has no branch: each row of cells the growing search ball
+// crosses costs a lookup, each node inside it a distance. Measured on the 1M-point noisy
+// tree (single thread, all points): cells of h0 / 2 took 4.4 s, h0 1.2 s, 2 h0 0.86 s and
+// 4 h0 1.0 s; on the 100K torus, whose nodes are 1.3 h0 from its surface, 2 h0 was best too.
+// So 2 h0, or the median node radius where the shape is thicker than that.
+double
+nodeQueryCell(const std::vector<double>& radius, double h0)
+{
+  std::vector<double> r;
+  for (const double x : radius)
+    if (std::isfinite(x) && x > 0.0)
+      r.push_back(x);
+  double cell = 2.0 * h0;
+  if (!r.empty()) {
+    const auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+    std::nth_element(r.begin(), mid, r.end());
+    cell = std::max(cell, *mid);
   }
-  return map;
+  return cell;
 }
 } // namespace
 
@@ -277,10 +289,9 @@ skeletonize(const Points& q,
   // Connectivity from the data: nodes whose surface points touch are candidates, next to
   // the chains, bridges and joints of the contraction; a spanning forest of them plus the
   // edges that close real holes is the skeleton's topology.
-  std::vector<double> limit(g.nodes.size());
-  for (std::size_t v = 0; v < g.nodes.size(); ++v)
-    limit[v] = kOutlierRadiusFactor * scales.radius[v] + 0.5 * h0;
-  const std::vector<int> node_of_point = assignPointsToNodes(q, g.nodes, limit, 0.5 * h0, p.threads);
+  const std::vector<int> node_of_point =
+      assignPointsToNodes(q, g.nodes, outlierLimits(scales.radius, h0),
+                          nodeQueryCell(scales.radius, h0), p.threads);
   std::vector<Edge> candidates = g.edges;
   for (const auto& c : surfaceContacts(q, node_of_point, p.density_radius_ratio * h0, p.threads))
     if (c.count >= kMinContacts)
@@ -332,7 +343,8 @@ skeletonize(const Points& q,
     recenterSkeleton(g, result.radius, q, search, h0, RecenteringOptions{}, p.threads);
   result.times.recentering = seconds(t_phase);
   result.num_branches = classifyNodes(g, result.type, result.branch);
-  result.point_to_node = mapPointsToNodes(q, g, result.radius, h0);
+  result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
+                                             nodeQueryCell(result.radius, h0), p.threads);
   result.graph = std::move(g);
   result.times.total = seconds(t_start);
   return true;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace
@@ -27,8 +28,12 @@ TEST(SurfaceAdjacency, PointsGoToTheirNearestNodeWithinItsLimit)
   std::vector<double> limit(nodes.size());
   for (auto& l : limit)
     l = rng.uniform(0.05, 0.5);
-  for (const int threads : {1, 2, 3}) {
-    const auto got = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.2, threads);
+  // The cell is the caller's choice of speed only: far finer than the node spacing (a sparse
+  // grid of mostly empty cells), about it, and one cell for everything give one answer.
+  for (const auto& [cell, threads] :
+       std::vector<std::pair<double, int>>{{0.2, 1}, {0.2, 2}, {0.2, 3}, {0.01, 2}, {3.0, 2}}) {
+    SCOPED_TRACE(cell);
+    const auto got = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, cell, threads);
     ASSERT_EQ(got.size(), points.size());
     for (std::size_t j = 0; j < points.size(); ++j) {
       std::size_t best = 0;
