@@ -248,7 +248,7 @@ skeletonize(const Points& q,
     const int nb = detectBranches(s, h, detection);
     const int nbr = selectBridgePoints(s, h);
     const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
-    const int nr = removeStraySamples(s, h);
+    const int nr = removeStraySamples(s, h, p.threads);
     PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g (input level %d): %d iterations, %d "
               "branches, %d bridges, %d joints, %d samples removed\n",
               stage, h, level, iterations, nb, nbr, nj, nr);

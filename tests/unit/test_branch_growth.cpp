@@ -8,6 +8,8 @@
 #include <pcl_l1skeleton/branches/branch_growth.h>
 #include <pcl_l1skeleton/common/sample_state.h>
 
+#include "unit/unit_test_utils.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -242,6 +244,30 @@ TEST(StraySamples, IsolatedAndBesideABranchGoAheadOfAnEndStays)
     EXPECT_EQ(s.label[i], SampleLabel::NonBranch) << i;
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_EQ(s.label[i], SampleLabel::Branch);
+}
+
+TEST(StraySamples, TheSameVerdictsWhateverTheThreads)
+{
+  // Above 1024 samples the loop runs in parallel. Sparse samples (some alone within h) and
+  // a branch through them (some beside it), so that both rules remove and some stay.
+  const double h = 0.15;
+  const Points others = unit::boxCloud(3000, -1.0, 1.0, 7);
+  const SampleState start = withBranch(others, {-0.5, 0.0, 0.0}, 11, h);
+  std::vector<SampleLabel> first;
+  int first_removed = -1;
+  for (const int threads : {1, 2, 3}) {
+    SampleState s = start;
+    const int removed = removeStraySamples(s, h, threads);
+    if (first_removed < 0) {
+      first_removed = removed;
+      first = s.label;
+      continue;
+    }
+    EXPECT_EQ(removed, first_removed) << threads;
+    EXPECT_EQ(s.label, first) << threads;
+  }
+  EXPECT_GT(first_removed, 0);
+  EXPECT_LT(first_removed, 3000);
 }
 
 TEST(BranchEnds, OutwardDirectionOverASpan)

@@ -54,6 +54,9 @@ TEST(SmoothSigma, MatchesBruteForceKnnAverage)
         grid.build(grid_points, 0.1);
         const std::vector<double> got = smoothSigma(sigma, members, positions, grid, k);
         ASSERT_EQ(got.size(), sigma.size());
+        // Above 256 members the loop runs in parallel: any thread count, the same values.
+        for (const int threads : {1, 2, 3})
+          EXPECT_EQ(smoothSigma(sigma, members, positions, grid, k, threads), got) << threads;
         // Brute force over the members only, the sample itself included.
         const BruteForceSearch brute(grid_points);
         std::vector<char> is_member(n, 0);

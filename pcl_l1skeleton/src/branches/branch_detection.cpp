@@ -93,7 +93,7 @@ detectBranches(SampleState& s, double h, const Parameters& params)
   UniformGrid nearest_grid;
   nearest_grid.buildView(moving, kNearestCellRatio * h);
   const std::vector<double> smoothed =
-      smoothSigma(sigma, members, s.x, nearest_grid, params.sigma_smoothing_k);
+      smoothSigma(sigma, members, s.x, nearest_grid, params.sigma_smoothing_k, params.threads);
 
   std::vector<char> candidate(s.size(), 0);
   for (const int i : members)

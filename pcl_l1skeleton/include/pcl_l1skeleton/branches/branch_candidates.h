@@ -20,13 +20,16 @@ namespace l1skeleton
  * \param[in] positions all sample positions
  * \param[in] grid a grid over positions holding exactly the members (others non-finite)
  * \param[in] k the K of the paper (5)
+ * \param[in] threads threads of the loop over members (0: all cores); the result does not
+ *  depend on it
  * \return per-sample smoothed sigma (same size as sigma) */
 std::vector<double>
 smoothSigma(const std::vector<double>& sigma,
             const std::vector<int>& members,
             const Points& positions,
             const UniformGrid& grid,
-            int k);
+            int k,
+            int threads = 0);
 
 } // namespace l1skeleton
 } // namespace pcl

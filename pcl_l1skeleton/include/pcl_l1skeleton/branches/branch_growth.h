@@ -54,9 +54,11 @@ collapseBridgesIntoJoints(SampleState& samples, double joint_radius, double h);
  *  branch, or near a branch's interior), which would only duplicate that branch. "Ahead"
  *  is within 45 degrees of the end's outward direction over a span of h/2
  *  (branchEndDirection), the scale of the test itself.
+ * \param[in] threads threads of the loop over samples (0: all cores); the result does not
+ *  depend on it
  * \return the number of samples removed */
 int
-removeStraySamples(SampleState& samples, double h);
+removeStraySamples(SampleState& samples, double h, int threads = 0);
 
 } // namespace l1skeleton
 } // namespace pcl
