@@ -49,6 +49,12 @@ constexpr int kSmoothingPasses = 3;
 constexpr double kShortCycleFactor = 6.0;
 // Spurs shorter than this many junction radii are surface bumps, not limbs.
 constexpr double kSpurFactor = 1.5;
+// Junctions joined by less than this many local radii (one tube diameter) are one junction:
+// where several limbs meet (a star's eight arms), the tracing ends each limb at its own
+// point around the joint, and one radius left them as a knot of 3-6 junctions. Over 8 seeds
+// of the 20K report the one-view star passed 3 times instead of 0 and 255 of 384 cases
+// passed instead of 253 (the clean figure and the fully degraded ladder lost one each).
+constexpr double kJunctionMergeFactor = 2.0;
 // An input point farther than this many node radii (plus h0/2) from its node is an outlier.
 constexpr double kOutlierRadiusFactor = 2.0;
 // Two nodes are candidates for an edge when at least this many pairs of their input points
@@ -311,7 +317,7 @@ skeletonize(const Points& q,
               g.nodes.size(), g.edges.size(), connectedComponents(g, comp), independentLoops(g));
   };
   report("spanning forest");
-  mergeCloseJunctions(g, scales);
+  mergeCloseJunctions(g, scales, kJunctionMergeFactor);
   pruneShortSpurs(g, scales, kSpurFactor);
   g = compact(g, scales);
   report("junctions merged, spurs pruned");

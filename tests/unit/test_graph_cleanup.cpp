@@ -3,7 +3,8 @@
  *
  * connectComponents on graphs laid by hand inside scanned tubes: pieces are joined by their
  * shortest gaps inside the shape, a ring traced in pieces gets its last gap closed too,
- * and pieces meeting at a junction are joined without a knot.
+ * and pieces meeting at a junction are joined without a knot. mergeCloseJunctions on two
+ * junctions a known branch length apart.
  */
 #include <pcl_l1skeleton/common/grid_search.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
@@ -14,7 +15,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace
@@ -27,6 +31,7 @@ using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::InsideTest;
 using pcl::l1skeleton::NodeScales;
+using pcl::l1skeleton::mergeCloseJunctions;
 using pcl::l1skeleton::Points;
 using unit::addArc;
 using unit::addChain;
@@ -153,4 +158,68 @@ TEST(ConnectComponents, NoJoinAcrossEmptySpace)
   EXPECT_EQ(connectedComponents(g, component), 2);
 }
 
+// Two junctions joined by a straight branch of the given length, each with two limbs of
+// length 1 (five nodes each); every node has local radius 0.1.
+Graph
+twoJunctions(double length, NodeScales& scales)
+{
+  Graph g;
+  const Eigen::Vector3d a(0.0, 0.0, 0.0), b(length, 0.0, 0.0);
+  const int link = addChain(g, a, b, 3);
+  for (const auto& [end, from] : {std::pair{a, link}, std::pair{b, link + 2}}) {
+    for (const double side : {1.0, -1.0}) {
+      const int first = addChain(g, end, end + Eigen::Vector3d(0.0, side, 0.0), 5);
+      // The chain's first node is the junction itself: reuse it.
+      g.nodes[static_cast<std::size_t>(first)] = end;
+      for (Edge& e : g.edges)
+        for (int& v : e)
+          if (v == first)
+            v = from;
+    }
+  }
+  scales.radius.assign(g.nodes.size(), 0.1);
+  scales.h.assign(g.nodes.size(), 0.2);
+  return g;
+}
+
+int
+junctionCount(const Graph& g)
+{
+  std::vector<int> degree(g.nodes.size(), 0);
+  for (const Edge& e : g.edges) {
+    ++degree[static_cast<std::size_t>(e[0])];
+    ++degree[static_cast<std::size_t>(e[1])];
+  }
+  return static_cast<int>(
+      std::count_if(degree.begin(), degree.end(), [](int d) { return d >= 3; }));
+}
+
+TEST(MergeCloseJunctions, MergesBelowTheFactorTimesTheRadius)
+{
+  for (const auto& [length, factor, merged] :
+       {std::tuple{0.15, 2.0, true}, std::tuple{0.25, 2.0, false}, std::tuple{0.15, 1.0, false},
+        std::tuple{0.05, 1.0, true}}) {
+    SCOPED_TRACE(::testing::Message() << "length " << length << ", factor " << factor);
+    NodeScales scales;
+    Graph g = twoJunctions(length, scales);
+    ASSERT_EQ(junctionCount(g), 2);
+    EXPECT_EQ(mergeCloseJunctions(g, scales, factor), merged ? 1 : 0);
+    EXPECT_EQ(junctionCount(g), merged ? 1 : 2);
+    if (merged) {
+      // One junction of degree 4, at the mean of the two, still joined to all four limbs.
+      std::vector<int> degree(g.nodes.size(), 0);
+      for (const Edge& e : g.edges) {
+        ++degree[static_cast<std::size_t>(e[0])];
+        ++degree[static_cast<std::size_t>(e[1])];
+      }
+      const auto hub = std::max_element(degree.begin(), degree.end()) - degree.begin();
+      EXPECT_EQ(degree[static_cast<std::size_t>(hub)], 4);
+      const Eigen::Vector3d& merged_at = g.nodes[static_cast<std::size_t>(hub)];
+      EXPECT_LT((merged_at - Eigen::Vector3d(0.5 * length, 0.0, 0.0)).norm(), 1e-12);
+      EXPECT_EQ(std::count(degree.begin(), degree.end(), 1), 4); // the four limbs' ends
+    }
+  }
+}
+
 } // namespace
+

@@ -80,7 +80,7 @@ pruneShortSpurs(Graph& g, const NodeScales& scales, double factor)
 }
 
 int
-mergeCloseJunctions(Graph& g, const NodeScales& scales)
+mergeCloseJunctions(Graph& g, const NodeScales& scales, double factor)
 {
   int merges = 0;
   for (int round = 0; round < 8; ++round) {
@@ -95,7 +95,7 @@ mergeCloseJunctions(Graph& g, const NodeScales& scales)
       const auto z = static_cast<std::size_t>(chain.back());
       if (degree[a] < 3 || degree[z] < 3)
         continue;
-      if (chainLength(g, chain) >= std::max(scales.radius[a], scales.radius[z]))
+      if (chainLength(g, chain) >= factor * std::max(scales.radius[a], scales.radius[z]))
         continue;
       // Everything on the chain collapses into the lower-index junction.
       const int keep = static_cast<int>(std::min(a, z));

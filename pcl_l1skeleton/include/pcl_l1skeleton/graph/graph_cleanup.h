@@ -47,11 +47,14 @@ segmentInsideBetween(
 int
 pruneShortSpurs(Graph& graph, const NodeScales& scales, double factor);
 
-/** \brief Merge junctions joined by a branch shorter than their local radius into one
- *  junction at their mean. The absorbed nodes are left without edges.
+/** \brief Merge junctions joined by a branch shorter than factor times the larger of their
+ *  local radii into one junction at their mean. The absorbed nodes are left without edges.
+ * \param[in,out] graph the skeleton
+ * \param[in] scales per node radius (the h are not used)
+ * \param[in] factor the merge length in local radii
  * \return the number of merges */
 int
-mergeCloseJunctions(Graph& graph, const NodeScales& scales);
+mergeCloseJunctions(Graph& graph, const NodeScales& scales, double factor);
 
 /** \brief Join separate components by their shortest gaps (Kruskal over node pairs closer
  *  than twice the larger h), where the joining edge stays inside the shape. Then close the
