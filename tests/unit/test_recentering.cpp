@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <utility>
 #include <vector>
@@ -228,6 +229,62 @@ TEST(Recentering, OneSidedScanIsPulledOntoTheAxis)
   }
 }
 
+TEST(Recentering, OutliersInTheSectionAreTrimmedBeforeTheFit)
+{
+  // The one-sided scan again, with 8% noise and scanner outliers spread uniformly around
+  // the node: the few in the slab lie up to 2 h from the circle and push the RMS of the
+  // whole section past max_rms_ratio, so without trimming nothing is accepted. Trimmed at
+  // 3 robust standard deviations, the tube's own arc fixes the centre.
+  const double r = 0.8;
+  const Tube tube(Eigen::Vector3d(0.5, 0.2, -1.0), Eigen::Vector3d(0.2, -0.3, 1.0), r, r);
+  Points cloud = sampleTube(tube, 2.0 * r, -0.5 * kPi, 0.5 * kPi, 3000, 0.08 * r, 23);
+  Random random(29);
+  for (int i = 0; i < 300; ++i)
+    cloud.push_back(tube.origin + 2.0 * r * Eigen::Vector3d(2.0 * random.uniform() - 1.0,
+                                                            2.0 * random.uniform() - 1.0,
+                                                            2.0 * random.uniform() - 1.0));
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
+  RecenteringOptions untrimmed;
+  untrimmed.trim_factor = 0.0;
+  const RecenteredNode plain =
+      pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search, untrimmed);
+  EXPECT_FALSE(plain.moved);
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT(tube.axisDistance(node.position), 0.05 * r);
+  EXPECT_NEAR(node.radius, r, 0.05 * r);
+}
+
+TEST(Recentering, ATrimmedFitWithAnUndeterminedCentreIsRefused)
+{
+  // A thin rod seen from one side with noise of 15% of its radius and scanner outliers: the
+  // trimmed circle passes the RMS test only by growing half as large again, and its centre
+  // is not pinned by the arc. With the centre test off, the node moves to that circle's
+  // centre (no nearer the axis than it was); with it, it stays.
+  const double r = 0.05;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.0, 0.2, -0.1), r, r);
+  Points cloud = sampleTube(tube, 4.0 * r, -0.5 * kPi, 0.5 * kPi, 600, 0.15 * r, 31);
+  Random random(37);
+  for (int i = 0; i < 60; ++i)
+    cloud.push_back(tube.origin + 3.0 * r * Eigen::Vector3d(2.0 * random.uniform() - 1.0,
+                                                            2.0 * random.uniform() - 1.0,
+                                                            2.0 * random.uniform() - 1.0));
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
+  const double h = 2.0 * r;
+  RecenteringOptions unguarded;
+  unguarded.max_center_std_ratio = std::numeric_limits<double>::infinity();
+  const RecenteredNode loose =
+      pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search, unguarded);
+  EXPECT_TRUE(loose.moved);
+  EXPECT_GT(loose.radius, 1.3 * r);
+  EXPECT_GT(tube.axisDistance(loose.position), 0.5 * r);
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search);
+  EXPECT_FALSE(node.moved);
+  EXPECT_EQ(node.position, x);
+}
+
 TEST(Recentering, ToleratesAnInexactTangent)
 {
   // The branch direction comes from the skeleton and is off by 10 degrees: the plane cuts
@@ -360,8 +417,14 @@ TEST(Recentering, InvalidArgumentsLeaveTheNodeUnchanged)
   bad_slab.slab_ratio = 0.0;
   RecenteringOptions bad_points;
   bad_points.min_points = 4;
+  RecenteringOptions bad_trim;
+  bad_trim.trim_factor = -1.0;
+  RecenteringOptions bad_center;
+  bad_center.max_center_std_ratio = -0.1;
   EXPECT_FALSE(bad_slab.validate().empty());
   EXPECT_FALSE(bad_points.validate().empty());
+  EXPECT_FALSE(bad_trim.validate().empty());
+  EXPECT_FALSE(bad_center.validate().empty());
   EXPECT_TRUE(RecenteringOptions().validate().empty());
   const RecenteredNode nodes[] = {
       pcl::l1skeleton::recenterNode(x, Eigen::Vector3d::Zero(), 1.0, cloud, search),

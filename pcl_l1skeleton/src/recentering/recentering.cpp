@@ -7,12 +7,15 @@
 
 #include <pcl/console/print.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 
 namespace pcl
@@ -45,6 +48,54 @@ median(std::vector<double> values)
   if (values.size() % 2 == 1)
     return upper;
   return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
+}
+
+/** The points whose circle residual ||p - c| - r| is at most factor robust standard
+ *  deviations of all residuals (1.4826 times their median absolute value: the standard
+ *  deviation for Gaussian residuals, unmoved by up to half of the points). */
+std::vector<Eigen::Vector2d>
+trimToCircle(const std::vector<Eigen::Vector2d>& points,
+             const Eigen::Vector2d& center,
+             double radius,
+             double factor)
+{
+  std::vector<double> residual(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    residual[i] = std::abs((points[i] - center).norm() - radius);
+  const double limit = factor * 1.4826 * median(residual);
+  std::vector<Eigen::Vector2d> kept;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (residual[i] <= limit)
+      kept.push_back(points[i]);
+  return kept;
+}
+
+/** Standard deviation of the centre of a geometric circle fit along its worst direction:
+ *  the square root of the largest eigenvalue of the centre block of s^2 (J^T J)^-1, with J
+ *  the Jacobian of the residuals |p - c| - r in (c, r) and s^2 their variance. Infinite
+ *  when the normal equations are singular. */
+double
+circleCenterStd(const std::vector<Eigen::Vector2d>& points,
+                const Eigen::Vector2d& center,
+                double radius)
+{
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d d = p - center;
+    const double n = d.norm();
+    if (!(n > 0.0))
+      continue;
+    const Eigen::Vector3d row(-d.x() / n, -d.y() / n, -1.0);
+    normal += row * row.transpose();
+    sum += (n - radius) * (n - radius);
+  }
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
+  if (points.size() <= 3 || !lu.isInvertible())
+    return std::numeric_limits<double>::infinity();
+  const Eigen::Matrix3d covariance = sum / static_cast<double>(points.size() - 3) * lu.inverse();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance.topLeftCorner<2, 2>());
+  return std::sqrt(std::max(0.0, eigen.eigenvalues()(1)));
 }
 
 /** RMS of the geometric circle residuals |p - c| - r. */
@@ -95,6 +146,10 @@ RecenteringOptions::validate() const
     message << "max_shift_ratio is " << max_shift_ratio << ", must be >= 0";
   else if (!(max_rms_ratio >= 0.0))
     message << "max_rms_ratio is " << max_rms_ratio << ", must be >= 0";
+  else if (!(std::isfinite(trim_factor) && trim_factor >= 0.0))
+    message << "trim_factor is " << trim_factor << ", must be finite and >= 0 (0: no trimming)";
+  else if (!(max_center_std_ratio >= 0.0)) // infinity allowed: no limit
+    message << "max_center_std_ratio is " << max_center_std_ratio << ", must be >= 0";
   else if (max_iterations < 1)
     message << "max_iterations is " << max_iterations << ", must be >= 1";
   else if (max_points < min_points)
@@ -183,6 +238,27 @@ recenterNode(const Eigen::Vector3d& x,
     if (accept(center, radius, radius, circleRms(section, center, radius))) {
       node.position = x + center.x() * u + center.y() * v;
       node.radius = radius;
+      node.moved = true;
+      return node;
+    }
+    // Both refused: once more without the points far from the circle, circle only (an
+    // ellipse has two more unknowns to drift with), and only where its centre is pinned.
+    const std::vector<Eigen::Vector2d> kept =
+        options.trim_factor > 0.0 ? trimToCircle(section, center, radius, options.trim_factor)
+                                  : section;
+    Eigen::Vector2d kept_start, trimmed_center;
+    double kept_start_radius = 0.0, trimmed_radius = 0.0;
+    if (kept.size() < section.size() && 2 * kept.size() >= section.size() &&
+        kept.size() >= static_cast<std::size_t>(options.min_points) &&
+        fitCircleAlgebraic(kept, kept_start, kept_start_radius) &&
+        fitCircleGeometric(kept, kept_start, kept_start_radius, trimmed_center, trimmed_radius,
+                           options.max_iterations) &&
+        accept(trimmed_center, trimmed_radius, trimmed_radius,
+               circleRms(kept, trimmed_center, trimmed_radius)) &&
+        circleCenterStd(kept, trimmed_center, trimmed_radius) <=
+            options.max_center_std_ratio * trimmed_radius) {
+      node.position = x + trimmed_center.x() * u + trimmed_center.y() * v;
+      node.radius = trimmed_radius;
       node.moved = true;
       return node;
     }

@@ -39,6 +39,21 @@ struct RecenteringOptions
   /** \brief Largest accepted RMS distance of the points to the fit, as a ratio of the
    *  minor semi-axis b (or of the circle radius) (0.15). */
   double max_rms_ratio = 0.15;
+  /** \brief Outlier trimming (3.0; 0 turns it off). When no fit of the whole cross-section
+   *  is accepted, the points farther from its circle than trim_factor robust standard
+   *  deviations of the residuals (1.4826 times their median absolute value) are dropped and
+   *  a circle is fitted once more to the rest, when at least half of the section remains.
+   *  Scanner outliers in the slab raise the RMS of a least-squares fit past max_rms_ratio
+   *  even where the tube's own points fit well: on a one-sided 20K torus scan with noise
+   *  and 5% outliers, 83 of its 93 fits were rejected and the skeleton stayed on the seen
+   *  side (centring error 0.72 of the radius). */
+  double trim_factor = 3.0;
+  /** \brief Largest accepted standard deviation of the centre of a trimmed fit, as a ratio of
+   *  its radius (0.04). It is computed from the Gauss-Newton normal equations of the circle
+   *  and the residual variance. Noise of a fifth of the radius on a half-arc (thin rods
+   *  scanned from one side) leaves the centre undetermined: a trimmed fit there drifts by
+   *  most of a radius, and this test refuses it, as the RMS test refused the untrimmed one. */
+  double max_center_std_ratio = 0.04;
   /** \brief Cap on the Gauss-Newton steps of each fit (100). */
   int max_iterations = 100;
   /** \brief Most projected points a fit uses (256, >= min_points): a denser section is
@@ -84,7 +99,10 @@ struct RecenteredNode
  * started from that circle. The ellipse centre is taken when the fit converged on at least
  * options.min_points points with a / b <= options.max_axis_ratio, a shift |c - x| <=
  * options.max_shift_ratio * local_scale and an RMS residual <= options.max_rms_ratio * b;
- * otherwise the circle centre, under the same tests (with a = b = r); otherwise x stays.
+ * otherwise the circle centre, under the same tests (with a = b = r). When neither is
+ * accepted, the points far from the circle are trimmed (options.trim_factor) and the circle
+ * fitted to the rest is taken under the same tests, when its centre is well determined
+ * (options.max_center_std_ratio); otherwise x stays.
  * Fitting a centre instead of taking a median is what corrects nodes where one side of
  * the surface is missing (a single scanner view), since an arc fixes its centre.
  * \param[in] x the node position
