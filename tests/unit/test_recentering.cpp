@@ -164,6 +164,21 @@ sampleTube(const Tube& tube,
   return points;
 }
 
+/** count scanner outliers, uniform in the cube of the given half side around center. */
+void
+addOutliers(Points& cloud,
+            const Eigen::Vector3d& center,
+            double half_side,
+            int count,
+            std::uint64_t seed)
+{
+  Random random(seed);
+  for (int i = 0; i < count; ++i)
+    cloud.push_back(center + half_side * Eigen::Vector3d(2.0 * random.uniform() - 1.0,
+                                                         2.0 * random.uniform() - 1.0,
+                                                         2.0 * random.uniform() - 1.0));
+}
+
 /** Points on a regular (s, theta) grid; with a multiple of 4 angles the cross-section is
  *  symmetric under both reflections of the ellipse. */
 Points
@@ -238,11 +253,7 @@ TEST(Recentering, OutliersInTheSectionAreTrimmedBeforeTheFit)
   const double r = 0.8;
   const Tube tube(Eigen::Vector3d(0.5, 0.2, -1.0), Eigen::Vector3d(0.2, -0.3, 1.0), r, r);
   Points cloud = sampleTube(tube, 2.0 * r, -0.5 * kPi, 0.5 * kPi, 3000, 0.08 * r, 23);
-  Random random(29);
-  for (int i = 0; i < 300; ++i)
-    cloud.push_back(tube.origin + 2.0 * r * Eigen::Vector3d(2.0 * random.uniform() - 1.0,
-                                                            2.0 * random.uniform() - 1.0,
-                                                            2.0 * random.uniform() - 1.0));
+  addOutliers(cloud, tube.origin, 2.0 * r, 300, 29);
   const BruteForceSearch search(cloud);
   const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
   RecenteringOptions untrimmed;
@@ -265,11 +276,7 @@ TEST(Recentering, ATrimmedFitWithAnUndeterminedCentreIsRefused)
   const double r = 0.05;
   const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.0, 0.2, -0.1), r, r);
   Points cloud = sampleTube(tube, 4.0 * r, -0.5 * kPi, 0.5 * kPi, 600, 0.15 * r, 31);
-  Random random(37);
-  for (int i = 0; i < 60; ++i)
-    cloud.push_back(tube.origin + 3.0 * r * Eigen::Vector3d(2.0 * random.uniform() - 1.0,
-                                                            2.0 * random.uniform() - 1.0,
-                                                            2.0 * random.uniform() - 1.0));
+  addOutliers(cloud, tube.origin, 3.0 * r, 60, 37);
   const BruteForceSearch search(cloud);
   const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
   const double h = 2.0 * r;
