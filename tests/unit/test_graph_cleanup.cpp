@@ -32,6 +32,7 @@ using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::InsideTest;
 using pcl::l1skeleton::NodeScales;
 using pcl::l1skeleton::mergeCloseJunctions;
+using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::Points;
 using unit::addArc;
 using unit::addChain;
@@ -185,11 +186,7 @@ twoJunctions(double length, NodeScales& scales)
 int
 junctionCount(const Graph& g)
 {
-  std::vector<int> degree(g.nodes.size(), 0);
-  for (const Edge& e : g.edges) {
-    ++degree[static_cast<std::size_t>(e[0])];
-    ++degree[static_cast<std::size_t>(e[1])];
-  }
+  const std::vector<int> degree = nodeDegrees(g);
   return static_cast<int>(
       std::count_if(degree.begin(), degree.end(), [](int d) { return d >= 3; }));
 }
@@ -207,11 +204,7 @@ TEST(MergeCloseJunctions, MergesBelowTheFactorTimesTheRadius)
     EXPECT_EQ(junctionCount(g), merged ? 1 : 2);
     if (merged) {
       // One junction of degree 4, at the mean of the two, still joined to all four limbs.
-      std::vector<int> degree(g.nodes.size(), 0);
-      for (const Edge& e : g.edges) {
-        ++degree[static_cast<std::size_t>(e[0])];
-        ++degree[static_cast<std::size_t>(e[1])];
-      }
+      const std::vector<int> degree = nodeDegrees(g);
       const auto hub = std::max_element(degree.begin(), degree.end()) - degree.begin();
       EXPECT_EQ(degree[static_cast<std::size_t>(hub)], 4);
       const Eigen::Vector3d& merged_at = g.nodes[static_cast<std::size_t>(hub)];
@@ -222,4 +215,3 @@ TEST(MergeCloseJunctions, MergesBelowTheFactorTimesTheRadius)
 }
 
 } // namespace
-

@@ -219,48 +219,49 @@ recenterNode(const Eigen::Vector3d& x,
            rms <= options.max_rms_ratio * b;
   };
 
-  Eigen::Vector2d start_center, center;
-  double start_radius = 0.0, radius = 0.0;
-  if (enough && fitCircleAlgebraic(section, start_center, start_radius) &&
-      fitCircleGeometric(
-          section, start_center, start_radius, center, radius, options.max_iterations)) {
+  // Taubin's algebraic circle refined by the geometric fit.
+  const auto fitCircle = [&](const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d& center,
+                             double& radius) {
+    Eigen::Vector2d start_center;
+    double start_radius = 0.0;
+    return points.size() >= static_cast<std::size_t>(options.min_points) &&
+           fitCircleAlgebraic(points, start_center, start_radius) &&
+           fitCircleGeometric(points, start_center, start_radius, center, radius,
+                              options.max_iterations);
+  };
+  const auto take = [&](const Eigen::Vector2d& center, double radius) {
+    node.position = x + center.x() * u + center.y() * v;
+    node.radius = radius;
+    node.moved = true;
+    return node;
+  };
+
+  Eigen::Vector2d center;
+  double radius = 0.0;
+  if (enough && fitCircle(section, center, radius)) {
     Ellipse2D circle;
     circle.center = center;
     circle.a = circle.b = radius;
     EllipseFitResult fit;
     const bool converged = fitEllipseGeometric(section, circle, fit, options.max_iterations);
-    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms)) {
-      node.position = x + fit.ellipse.center.x() * u + fit.ellipse.center.y() * v;
-      node.radius = std::sqrt(fit.ellipse.a * fit.ellipse.b);
-      node.moved = true;
-      return node;
-    }
-    if (accept(center, radius, radius, circleRms(section, center, radius))) {
-      node.position = x + center.x() * u + center.y() * v;
-      node.radius = radius;
-      node.moved = true;
-      return node;
-    }
+    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms))
+      return take(fit.ellipse.center, std::sqrt(fit.ellipse.a * fit.ellipse.b));
+    if (accept(center, radius, radius, circleRms(section, center, radius)))
+      return take(center, radius);
     // Both refused: once more without the points far from the circle, circle only (an
     // ellipse has two more unknowns to drift with), and only where its centre is pinned.
-    const std::vector<Eigen::Vector2d> kept =
-        options.trim_factor > 0.0 ? trimToCircle(section, center, radius, options.trim_factor)
-                                  : section;
-    Eigen::Vector2d kept_start, trimmed_center;
-    double kept_start_radius = 0.0, trimmed_radius = 0.0;
-    if (kept.size() < section.size() && 2 * kept.size() >= section.size() &&
-        kept.size() >= static_cast<std::size_t>(options.min_points) &&
-        fitCircleAlgebraic(kept, kept_start, kept_start_radius) &&
-        fitCircleGeometric(kept, kept_start, kept_start_radius, trimmed_center, trimmed_radius,
-                           options.max_iterations) &&
-        accept(trimmed_center, trimmed_radius, trimmed_radius,
-               circleRms(kept, trimmed_center, trimmed_radius)) &&
-        circleCenterStd(kept, trimmed_center, trimmed_radius) <=
-            options.max_center_std_ratio * trimmed_radius) {
-      node.position = x + trimmed_center.x() * u + trimmed_center.y() * v;
-      node.radius = trimmed_radius;
-      node.moved = true;
-      return node;
+    if (options.trim_factor > 0.0) {
+      const std::vector<Eigen::Vector2d> kept =
+          trimToCircle(section, center, radius, options.trim_factor);
+      Eigen::Vector2d trimmed_center;
+      double trimmed_radius = 0.0;
+      if (kept.size() < section.size() && 2 * kept.size() >= section.size() &&
+          fitCircle(kept, trimmed_center, trimmed_radius) &&
+          accept(trimmed_center, trimmed_radius, trimmed_radius,
+                 circleRms(kept, trimmed_center, trimmed_radius)) &&
+          circleCenterStd(kept, trimmed_center, trimmed_radius) <=
+              options.max_center_std_ratio * trimmed_radius)
+        return take(trimmed_center, trimmed_radius);
     }
   }
 
