@@ -2,20 +2,18 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/sample_subset.h>
+#include <pcl_l1skeleton/recentering/circle_statistics.h>
 #include <pcl_l1skeleton/recentering/ellipse_fit.h>
 #include <pcl_l1skeleton/recentering/recentering.h>
 
 #include <pcl/console/print.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <sstream>
 
 namespace pcl
@@ -34,80 +32,6 @@ planeBasis(const Eigen::Vector3d& t, Eigen::Vector3d& u, Eigen::Vector3d& v)
   t.cwiseAbs().minCoeff(&axis);
   u = t.cross(Eigen::Vector3d::Unit(axis)).normalized();
   v = t.cross(u);
-}
-
-/** Median of the values (the mean of the two middle ones for an even count); 0 when empty. */
-double
-median(std::vector<double> values)
-{
-  if (values.empty())
-    return 0.0;
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  const double upper = values[mid];
-  if (values.size() % 2 == 1)
-    return upper;
-  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
-}
-
-/** The points whose circle residual ||p - c| - r| is at most factor robust standard
- *  deviations of all residuals (1.4826 times their median absolute value: the standard
- *  deviation for Gaussian residuals, unmoved by up to half of the points). */
-std::vector<Eigen::Vector2d>
-trimToCircle(const std::vector<Eigen::Vector2d>& points,
-             const Eigen::Vector2d& center,
-             double radius,
-             double factor)
-{
-  std::vector<double> residual(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    residual[i] = std::abs((points[i] - center).norm() - radius);
-  const double limit = factor * 1.4826 * median(residual);
-  std::vector<Eigen::Vector2d> kept;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (residual[i] <= limit)
-      kept.push_back(points[i]);
-  return kept;
-}
-
-/** Standard deviation of the centre of a geometric circle fit along its worst direction:
- *  the square root of the largest eigenvalue of the centre block of s^2 (J^T J)^-1, with J
- *  the Jacobian of the residuals |p - c| - r in (c, r) and s^2 their variance. Infinite
- *  when the normal equations are singular. */
-double
-circleCenterStd(const std::vector<Eigen::Vector2d>& points,
-                const Eigen::Vector2d& center,
-                double radius)
-{
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  double sum = 0.0;
-  for (const Eigen::Vector2d& p : points) {
-    const Eigen::Vector2d d = p - center;
-    const double n = d.norm();
-    if (!(n > 0.0))
-      continue;
-    const Eigen::Vector3d row(-d.x() / n, -d.y() / n, -1.0);
-    normal += row * row.transpose();
-    sum += (n - radius) * (n - radius);
-  }
-  const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
-  if (points.size() <= 3 || !lu.isInvertible())
-    return std::numeric_limits<double>::infinity();
-  const Eigen::Matrix3d covariance = sum / static_cast<double>(points.size() - 3) * lu.inverse();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance.topLeftCorner<2, 2>());
-  return std::sqrt(std::max(0.0, eigen.eigenvalues()(1)));
-}
-
-/** RMS of the geometric circle residuals |p - c| - r. */
-double
-circleRms(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& center, double radius)
-{
-  double sum = 0.0;
-  for (const Eigen::Vector2d& p : points) {
-    const double r = (p - center).norm() - radius;
-    sum += r * r;
-  }
-  return std::sqrt(sum / static_cast<double>(points.size()));
 }
 
 } // namespace
