@@ -4,7 +4,9 @@
  * joinFacingEnds and freeEndDirection on graphs laid by hand: pieces of one branch on
  * either side of a gap in the data are joined, and so are the ends of one ring's arc; ends
  * side by side, ends turned away, ends out of reach and ends whose way round is short (a
- * knot) are not.
+ * knot) are not. joinTipsTouchingBranches: an end lying on another branch becomes a
+ * junction there, across one component (closing a hole) or two; an end out of touch, or
+ * touching its own branch a short way back, is left.
  */
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
@@ -13,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -24,6 +27,8 @@ using pcl::l1skeleton::freeEndDirection;
 using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::joinFacingEnds;
+using pcl::l1skeleton::joinTipsTouchingBranches;
+using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::NodeScales;
 using unit::addArc;
 using unit::addChain;
@@ -238,6 +243,103 @@ TEST(JoinFacingEnds, AStraightBranchIsLeftAsItIs)
   addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
   const Graph before = g;
   EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(g.edges, before.edges);
+}
+
+// A square cell of side 2 traced as one branch from a tail at (-1, 0) round to (0, gap):
+// its last end lies gap below node 10, the corner at the origin that the branch passed
+// first. Nodes 0..10 are the tail, 10..30 the bottom, then the right side, the top and the
+// left side down to the end.
+Graph
+cellWithAnOpenCorner(double gap)
+{
+  Graph g;
+  addChain(g, {-1, 0, 0}, {0, 0, 0}, 11);
+  // count more nodes on the segment from the last node to `to`, chained on.
+  const auto extend = [&](const Eigen::Vector3d& to, int count) {
+    const Eigen::Vector3d from = g.nodes.back();
+    for (int i = 1; i <= count; ++i) {
+      g.nodes.push_back(from + (to - from) * (static_cast<double>(i) / count));
+      const int v = static_cast<int>(g.nodes.size()) - 1;
+      g.edges.push_back({v - 1, v});
+    }
+  };
+  extend({2, 0, 0}, 20);
+  extend({2, 2, 0}, 20);
+  extend({0, 2, 0}, 20);
+  extend({0, gap, 0}, 20);
+  return g;
+}
+
+TEST(JoinTipsTouchingBranches, AnEndOnACornerClosesTheCell)
+{
+  Graph g = cellWithAnOpenCorner(0.05);
+  const int end = static_cast<int>(g.nodes.size()) - 1;
+  ASSERT_EQ(nodeDegrees(g)[static_cast<std::size_t>(end)], 1);
+  ASSERT_EQ(independentLoops(g), 0);
+  // 0.05 from the corner, within the radius 0.1; the way round is 8 long, a hole.
+  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 1);
+  const auto degree = nodeDegrees(g);
+  EXPECT_EQ(degree[10], 3);                              // the corner is a junction now
+  EXPECT_EQ(degree[static_cast<std::size_t>(end)], 0);   // the end merged into it
+  EXPECT_TRUE(hasEdge(g, end - 1, 10));
+  EXPECT_EQ(independentLoops(g), 1);
+}
+
+TEST(JoinTipsTouchingBranches, NotOutOfTouch)
+{
+  // 0.15 from the corner: farther than the radius.
+  Graph g = cellWithAnOpenCorner(0.15);
+  const Graph before = g;
+  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(g.edges, before.edges);
+}
+
+TEST(JoinTipsTouchingBranches, NotAnEndHookedBackOntoItsOwnBranch)
+{
+  // A hook: the end (0.2, 0.08) lies 0.08 from node 2 of its own branch, 0.3 back along
+  // it: a cycle that short is a knot, not a hole.
+  Graph g;
+  for (const auto& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.2, 0, 0),
+                        Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(0.3, 0.1, 0), Eigen::Vector3d(0.2, 0.08, 0)})
+    g.nodes.push_back(p);
+  for (int i = 0; i + 1 < 6; ++i)
+    g.edges.push_back({i, i + 1});
+  const Graph before = g;
+  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(g.edges, before.edges);
+}
+
+TEST(JoinTipsTouchingBranches, AnEndOnAnotherPieceJoinsIt)
+{
+  // A T whose stem stops 0.05 short of the bar's middle node: two pieces become one, with
+  // a junction and no loop.
+  Graph g;
+  addChain(g, {-1, 0, 0}, {1, 0, 0}, 21);       // the bar, node 10 at the origin
+  addChain(g, {0, -1, 0}, {0, -0.05, 0}, 11);   // the stem, its end is node 31
+  ASSERT_EQ(components(g), 2);
+  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 1);
+  const auto degree = nodeDegrees(g);
+  EXPECT_EQ(degree[10], 3);
+  EXPECT_EQ(degree[31], 0);
+  EXPECT_TRUE(hasEdge(g, 30, 10));
+  // The isolated end is its own component until the graph is compacted.
+  EXPECT_EQ(components(g), 2);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(JoinTipsTouchingBranches, NotTheNodesOfTheEndsOwnBranch)
+{
+  // A Y traced densely: nodes every 0.02, a fifth of the radius, so each end has a dozen
+  // nodes of its own branch within the radius, and its junction is 1.4 away.
+  Graph g;
+  addChain(g, {0, 0, 0}, {0, -1, 0}, 51);
+  const int left = addChain(g, {-0.02, 0.02, 0}, {-1, 1, 0}, 50);
+  const int right = addChain(g, {0.02, 0.02, 0}, {1, 1, 0}, 50);
+  g.edges.push_back({0, left});
+  g.edges.push_back({0, right});
+  const Graph before = g;
+  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(g.edges, before.edges);
 }
 

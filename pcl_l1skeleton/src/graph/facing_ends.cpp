@@ -116,5 +116,56 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
   return added;
 }
 
+int
+joinTipsTouchingBranches(Graph& g, const NodeScales& scales, double loop_factor)
+{
+  std::vector<int> component;
+  connectedComponents(g, component);
+  const std::vector<std::vector<int>> adj = adjacency(g);
+  // Ends are few and so are nodes (a few per radius of branch): all pairs are cheap.
+  std::vector<std::tuple<double, int, int>> touches;
+  for (std::size_t a = 0; a < g.nodes.size(); ++a) {
+    if (adj[a].size() != 1)
+      continue;
+    for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+      if (v == a || static_cast<int>(v) == adj[a][0])
+        continue;
+      const double d = (g.nodes[v] - g.nodes[a]).norm();
+      if (d > std::max(scales.radius[a], scales.radius[v]))
+        continue;
+      // Within one piece the merge closes a cycle: only a hole of the shape, not the end's
+      // own branch bending back.
+      if (component[a] == component[v] &&
+          !closesHole(g.nodes, adj, static_cast<int>(a), static_cast<int>(v), holeScale(scales, a),
+                      holeScale(scales, v), loop_factor))
+        continue;
+      touches.emplace_back(d, static_cast<int>(a), static_cast<int>(v));
+    }
+  }
+  std::sort(touches.begin(), touches.end());
+  // Each end merges once, into the nearest node it touches; a node an end merged into is not
+  // itself merged away afterwards (ends touching each other merge once).
+  std::vector<int> into(g.nodes.size(), -1);
+  std::vector<char> target(g.nodes.size(), 0);
+  int merged = 0;
+  for (const auto& [d, a, v] : touches) {
+    (void)d;
+    const auto ua = static_cast<std::size_t>(a), uv = static_cast<std::size_t>(v);
+    if (into[ua] >= 0 || target[ua] || into[uv] >= 0)
+      continue;
+    into[ua] = v;
+    target[uv] = 1;
+    ++merged;
+  }
+  if (merged == 0)
+    return 0;
+  for (auto& e : g.edges)
+    for (auto& v : e)
+      if (into[static_cast<std::size_t>(v)] >= 0)
+        v = into[static_cast<std::size_t>(v)];
+  normalizeEdges(g);
+  return merged;
+}
+
 } // namespace l1skeleton
 } // namespace pcl

@@ -58,5 +58,27 @@ continuesFreeEnd(const Graph& graph,
 int
 joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
 
+/** \brief Merge each free end that touches another branch into the node it touches, which
+ *  becomes a junction.
+ *
+ * Tracing can stop a branch short of the branch it meets (one side of a corner of the cube
+ * seen from one view), and extendTips() then carries the tip along the surface until it
+ * lies on the other branch, but with no edge to it. A free end a touches a node v when they
+ * are at most the larger of their local radii apart: a lies inside v's tube. The authors'
+ * program does the same ("a branch whose interior is touched by another branch's end is
+ * split there").
+ *
+ * Within one component the merge closes a cycle, and is made only when that cycle is a
+ * hole of the shape (closesHole with loop_factor): never for an end that lies near the
+ * nodes of its own branch, or bends back onto it. Each end merges into the nearest node it
+ * touches, nearest pairs first. The end node is left without edges (compact the graph
+ * afterwards).
+ * \param[in,out] graph the skeleton
+ * \param[in] scales per node the radius and the h at which it formed
+ * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
+ * \return the number of ends merged */
+int
+joinTipsTouchingBranches(Graph& graph, const NodeScales& scales, double loop_factor);
+
 } // namespace l1skeleton
 } // namespace pcl
