@@ -3,7 +3,9 @@
  *
  * Re-centering of one node (Section 4.4) on cylinders with known axes: a one-sided scan,
  * full and elliptic tubes, the fallbacks, too few points, bad arguments and determinism.
+ * The ends of a re-centred branch: put on its axis, never past the data.
  */
+#include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 #include <pcl_l1skeleton/recentering/recentering.h>
 
 #include <gtest/gtest.h>
@@ -516,6 +518,70 @@ TEST(Recentering, ADenseSectionIsThinnedWithoutLosingTheCentre)
   RecenteringOptions bad;
   bad.max_points = bad.min_points - 1;
   EXPECT_FALSE(bad.validate().empty());
+}
+
+// An open tube of radius 0.1 along z from 0 to 1: rings of 32 points every 0.02. A branch
+// on its axis (nodes at z = 0.6, 0.7, 0.8) and a free end at `tip` after the last.
+struct TubeEnd
+{
+  Points points;
+  pcl::l1skeleton::Graph graph;
+  std::vector<double> radius;
+};
+
+TubeEnd
+openTubeWithTip(const Eigen::Vector3d& tip)
+{
+  TubeEnd t;
+  for (int ring = 0; ring <= 50; ++ring)
+    for (int k = 0; k < 32; ++k) {
+      const double angle = 2.0 * kPi * (k + 0.5 * (ring % 2)) / 32.0;
+      t.points.emplace_back(0.1 * std::cos(angle), 0.1 * std::sin(angle), 0.02 * ring);
+    }
+  t.graph.nodes = {{0, 0, 0.6}, {0, 0, 0.7}, {0, 0, 0.8}, tip};
+  t.graph.edges = {{0, 1}, {1, 2}, {2, 3}};
+  t.radius.assign(4, 0.1);
+  return t;
+}
+
+TEST(AlignTips, AHookedTipPastAnOpenEndGoesOntoTheAxisInsideTheData)
+{
+  // The tip hooks 0.07 off the axis and lies 0.05 past the rim at z = 1.
+  TubeEnd t = openTubeWithTip({0.07, 0.0, 1.05});
+  const BruteForceSearch search(t.points);
+  EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(t.graph, t.radius, t.points, search), 1);
+  const Eigen::Vector3d& tip = t.graph.nodes[3];
+  EXPECT_NEAR(tip.x(), 0.0, 1e-12);
+  EXPECT_NEAR(tip.y(), 0.0, 1e-12);
+  // The points reach z = 1 along the axis; the mean of their last quarter radius (the rings
+  // at 1.0 and 0.98) is 0.99.
+  EXPECT_NEAR(tip.z(), 0.99, 1e-12);
+}
+
+TEST(AlignTips, ATipWithinTheDataKeepsItsDistanceAlongTheAxis)
+{
+  TubeEnd t = openTubeWithTip({0.05, -0.03, 0.9});
+  const BruteForceSearch search(t.points);
+  EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(t.graph, t.radius, t.points, search), 1);
+  EXPECT_NEAR((t.graph.nodes[3] - Eigen::Vector3d(0.0, 0.0, 0.9)).norm(), 0.0, 1e-12);
+  // The branch itself does not move.
+  EXPECT_EQ(t.graph.nodes[2], Eigen::Vector3d(0.0, 0.0, 0.8));
+}
+
+TEST(AlignTips, EndsBehindTheirBranchOrAtAJunctionStay)
+{
+  // A tip that folds back behind its neighbour has no direction to follow.
+  TubeEnd back = openTubeWithTip({0.05, 0.0, 0.75});
+  const BruteForceSearch search(back.points);
+  EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(back.graph, back.radius, back.points, search), 0);
+  EXPECT_EQ(back.graph.nodes[3], Eigen::Vector3d(0.05, 0.0, 0.75));
+  // An end hanging off a junction (node 2 gets a second branch) has no branch axis.
+  TubeEnd fork = openTubeWithTip({0.07, 0.0, 0.9});
+  fork.graph.nodes.emplace_back(0.0, 0.3, 0.8);
+  fork.graph.edges.push_back({2, 4});
+  fork.radius.push_back(0.1);
+  EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(fork.graph, fork.radius, fork.points, search), 0);
+  EXPECT_EQ(fork.graph.nodes[3], Eigen::Vector3d(0.07, 0.0, 0.9));
 }
 
 } // namespace

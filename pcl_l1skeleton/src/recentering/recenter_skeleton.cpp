@@ -7,6 +7,8 @@
 #include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace pcl
 {
@@ -56,6 +58,9 @@ recenterSkeleton(Graph& g,
       ++moved;
     }
 
+  // Before the smoothing, which would otherwise pull the last re-centred node towards a
+  // hooked tip.
+  alignTipsWithBranches(g, radius, points, search);
   // "... and then the curved branch is smoothed" (Section 4.4): one pass per branch.
   const BranchChains branches = decomposeBranches(g);
   for (std::size_t b = 0; b < branches.chains.size(); ++b) {
@@ -66,6 +71,66 @@ recenterSkeleton(Graph& g,
     smoothPolyline(poly, branches.closed[b] != 0, 1);
     for (std::size_t k = 0; k < chain.size(); ++k)
       g.nodes[static_cast<std::size_t>(chain[k])] = poly[k];
+  }
+  return moved;
+}
+
+int
+alignTipsWithBranches(Graph& g,
+                      const std::vector<double>& radius,
+                      const Points& points,
+                      const NeighborSearch& search)
+{
+  const auto adj = adjacency(g);
+  int moved = 0;
+  std::vector<int> idx;
+  std::vector<double> d2;
+  for (std::size_t e = 0; e < g.nodes.size(); ++e) {
+    if (adj[e].size() != 1)
+      continue;
+    const auto a = static_cast<std::size_t>(adj[e][0]);
+    if (adj[a].size() != 2)
+      continue;
+    const auto b = static_cast<std::size_t>(adj[a][0] == static_cast<int>(e) ? adj[a][1] : adj[a][0]);
+    const Eigen::Vector3d axis = g.nodes[a] - g.nodes[b];
+    const double length = axis.norm();
+    if (!(length > 0.0))
+      continue;
+    const Eigen::Vector3d d = axis / length;
+    double s = (g.nodes[e] - g.nodes[a]).dot(d);
+    if (!(s > 0.0))
+      continue;
+    // How far the input points within the tube ahead of a reach along the axis: the mean
+    // over the last quarter radius of them, not the farthest one. An axis tilted by phi
+    // (the fits' noise) moves the farthest point of an open rim on by r phi, and the
+    // mean of the rim not at all.
+    const double tube = 1.5 * radius[a];
+    search.radiusSearch(g.nodes[a], std::hypot(s, tube), idx, d2);
+    std::vector<double> ahead;
+    for (const int j : idx) {
+      const Eigen::Vector3d v = points[static_cast<std::size_t>(j)] - g.nodes[a];
+      const double t = v.dot(d);
+      if (t > 0.0 && (v - t * d).norm() <= tube)
+        ahead.push_back(t);
+    }
+    double reach = 0.0;
+    if (!ahead.empty()) {
+      const double last = *std::max_element(ahead.begin(), ahead.end()) - 0.25 * radius[a];
+      double sum = 0.0;
+      int count = 0;
+      for (const double t : ahead)
+        if (t >= last) {
+          sum += t;
+          ++count;
+        }
+      reach = sum / count;
+    }
+    s = std::min(s, reach);
+    const Eigen::Vector3d tip = g.nodes[a] + s * d;
+    if (tip != g.nodes[e]) {
+      g.nodes[e] = tip;
+      ++moved;
+    }
   }
   return moved;
 }

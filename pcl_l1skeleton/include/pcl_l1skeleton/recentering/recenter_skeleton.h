@@ -15,9 +15,10 @@ namespace l1skeleton
 {
 /** \brief Re-center every branch of a skeleton (Section 4.4): each node inside a branch
  *  (degree 2) moves to the centre of the ellipse fitted to the input points near its normal
- *  plane, when the fit is accepted; then each branch is smoothed once more with its
- *  junctions and ends fixed. Junctions and ends keep their position: their normal plane is
- *  not defined by one branch.
+ *  plane, when the fit is accepted; the ends are aligned with their branches
+ *  (alignTipsWithBranches); then each branch is smoothed once more with its junctions and
+ *  ends fixed. Junctions keep their position: their normal plane is not
+ *  defined by one branch.
  * \param[in,out] graph the skeleton (positions change, topology does not)
  * \param[in,out] radius per node thickness: replaced by sqrt(a b) of accepted fits
  * \param[in] points input points
@@ -34,6 +35,27 @@ recenterSkeleton(Graph& graph,
                  double min_scale,
                  const RecenteringOptions& options,
                  int threads);
+
+/** \brief Put each free end on the line of the last edge of its branch, no farther along
+ *  it than the input points go.
+ *
+ * A tip's cross-section is a cap (or the rim of an open tube), which the ellipse fit cannot
+ * use, so re-centering leaves tips where the contraction and extendTips() put them: often
+ * hooked off the axis by most of a radius, on an open end even outside the tube. The last
+ * two nodes a, b behind the tip e, re-centred, give the axis d = (a - b) / |a - b|; e moves
+ * to a + s d with s = (e - a) . d, but s at most as far as the input points within 1.5
+ * radius of the axis ahead of a reach along d (the mean of their last quarter radius). An end whose neighbour is not inside a
+ * branch (degree 2), or that lies behind a, stays.
+ * \param[in,out] graph the skeleton
+ * \param[in] radius per node local radius
+ * \param[in] points input points
+ * \param[in] search radius search over points
+ * \return the number of ends moved */
+int
+alignTipsWithBranches(Graph& graph,
+                      const std::vector<double>& radius,
+                      const Points& points,
+                      const NeighborSearch& search);
 
 } // namespace l1skeleton
 } // namespace pcl
