@@ -330,7 +330,7 @@ skeletonize(const Points& q,
   report("components joined");
   refineJunctions(g, scales, inside);
   extendTips(g, scales, q, search);
-  joinTipsTouchingBranches(g, scales, kShortCycleFactor);
+  dropDoubledTips(g, scales, kShortCycleFactor);
   g = compact(g, scales);
   if (g.edges.empty()) {
     error = "the branches found were all too small to form a skeleton";

@@ -4,7 +4,7 @@
  * joinFacingEnds and freeEndDirection on graphs laid by hand: pieces of one branch on
  * either side of a gap in the data are joined, and so are the ends of one ring's arc; ends
  * side by side, ends turned away, ends out of reach and ends whose way round is short (a
- * knot) are not. joinTipsTouchingBranches: an end lying on another branch becomes a
+ * knot) are not. dropDoubledTips: an end lying on another branch becomes a
  * junction there, across one component (closing a hole) or two; an end out of touch, or
  * touching its own branch a short way back, is left.
  */
@@ -27,7 +27,7 @@ using pcl::l1skeleton::freeEndDirection;
 using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::joinFacingEnds;
-using pcl::l1skeleton::joinTipsTouchingBranches;
+using pcl::l1skeleton::dropDoubledTips;
 using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::NodeScales;
 using unit::addArc;
@@ -271,34 +271,59 @@ cellWithAnOpenCorner(double gap)
   return g;
 }
 
-TEST(JoinTipsTouchingBranches, AnEndOnACornerClosesTheCell)
+// The Y of the next tests: the trunk from the junction at the origin down to (0, -1), nodes
+// 0..10; arms to (-1, 1) and (1, 1) from (-0.1, 0.1) and (0.1, 0.1). Returns the first node
+// of the left arm.
+int
+addY(Graph& g)
 {
-  Graph g = cellWithAnOpenCorner(0.05);
-  const int end = static_cast<int>(g.nodes.size()) - 1;
-  ASSERT_EQ(nodeDegrees(g)[static_cast<std::size_t>(end)], 1);
-  ASSERT_EQ(independentLoops(g), 0);
-  // 0.05 from the corner, within the radius 0.1; the way round is 8 long, a hole.
-  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 1);
-  const auto degree = nodeDegrees(g);
-  EXPECT_EQ(degree[10], 3);                              // the corner is a junction now
-  EXPECT_EQ(degree[static_cast<std::size_t>(end)], 0);   // the end merged into it
-  EXPECT_TRUE(hasEdge(g, end - 1, 10));
-  EXPECT_EQ(independentLoops(g), 1);
+  addChain(g, {0, 0, 0}, {0, -1, 0}, 11);
+  const int left = addChain(g, {-0.1, 0.1, 0}, {-1, 1, 0}, 10);
+  const int right = addChain(g, {0.1, 0.1, 0}, {1, 1, 0}, 10);
+  g.edges.push_back({0, left});
+  g.edges.push_back({0, right});
+  return left;
 }
 
-TEST(JoinTipsTouchingBranches, NotOutOfTouch)
+// A chain of the points from `from` (a node of g), its last point a free end.
+int
+addBranch(Graph& g, int from, const std::vector<Eigen::Vector3d>& points)
 {
-  // 0.15 from the corner: farther than the radius.
-  Graph g = cellWithAnOpenCorner(0.15);
+  const int first = static_cast<int>(g.nodes.size());
+  int previous = from;
+  for (const auto& p : points) {
+    g.nodes.push_back(p);
+    const int v = static_cast<int>(g.nodes.size()) - 1;
+    g.edges.push_back({previous, v});
+    previous = v;
+  }
+  return first;
+}
+
+TEST(DropDoubledTips, AnEndAtACornerStays)
+{
+  // 0.05 from the corner, within the radius 0.1, but the left side meets the bottom at a
+  // right angle: a corner, which this rule leaves alone.
+  Graph g = cellWithAnOpenCorner(0.05);
   const Graph before = g;
-  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(g.edges, before.edges);
 }
 
-TEST(JoinTipsTouchingBranches, NotAnEndHookedBackOntoItsOwnBranch)
+TEST(DropDoubledTips, AnEndAtATStays)
 {
-  // A hook: the end (0.2, 0.08) lies 0.08 from node 2 of its own branch, 0.3 back along
-  // it: a cycle that short is a knot, not a hole.
+  // A T whose stem stops 0.05 short of the bar's middle node.
+  Graph g;
+  addChain(g, {-1, 0, 0}, {1, 0, 0}, 21);
+  addChain(g, {0, -1, 0}, {0, -0.05, 0}, 11);
+  const Graph before = g;
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(g.edges, before.edges);
+}
+
+TEST(DropDoubledTips, NotAnEndHookedBackOntoItsOwnBranch)
+{
+  // A hook: the end (0.2, 0.08) lies 0.08 from node 2 of its own branch, 0.3 back along it.
   Graph g;
   for (const auto& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.2, 0, 0),
                         Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(0.3, 0.1, 0), Eigen::Vector3d(0.2, 0.08, 0)})
@@ -306,29 +331,11 @@ TEST(JoinTipsTouchingBranches, NotAnEndHookedBackOntoItsOwnBranch)
   for (int i = 0; i + 1 < 6; ++i)
     g.edges.push_back({i, i + 1});
   const Graph before = g;
-  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(g.edges, before.edges);
 }
 
-TEST(JoinTipsTouchingBranches, AnEndOnAnotherPieceJoinsIt)
-{
-  // A T whose stem stops 0.05 short of the bar's middle node: two pieces become one, with
-  // a junction and no loop.
-  Graph g;
-  addChain(g, {-1, 0, 0}, {1, 0, 0}, 21);       // the bar, node 10 at the origin
-  addChain(g, {0, -1, 0}, {0, -0.05, 0}, 11);   // the stem, its end is node 31
-  ASSERT_EQ(components(g), 2);
-  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 1);
-  const auto degree = nodeDegrees(g);
-  EXPECT_EQ(degree[10], 3);
-  EXPECT_EQ(degree[31], 0);
-  EXPECT_TRUE(hasEdge(g, 30, 10));
-  // The isolated end is its own component until the graph is compacted.
-  EXPECT_EQ(components(g), 2);
-  EXPECT_EQ(independentLoops(g), 0);
-}
-
-TEST(JoinTipsTouchingBranches, NotTheNodesOfTheEndsOwnBranch)
+TEST(DropDoubledTips, NotTheNodesOfTheEndsOwnBranch)
 {
   // A Y traced densely: nodes every 0.02, a fifth of the radius, so each end has a dozen
   // nodes of its own branch within the radius, and its junction is 1.4 away.
@@ -339,8 +346,64 @@ TEST(JoinTipsTouchingBranches, NotTheNodesOfTheEndsOwnBranch)
   g.edges.push_back({0, left});
   g.edges.push_back({0, right});
   const Graph before = g;
-  EXPECT_EQ(joinTipsTouchingBranches(g, uniformScales(g), kLoopFactor), 0);
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 0);
   EXPECT_EQ(g.edges, before.edges);
+}
+
+TEST(DropDoubledTips, ASecondTraceFromTheJunctionGoes)
+{
+  // A second trace of the trunk from the junction, its end (0.01, -0.28) 0.022 from the
+  // trunk's node at (0, -0.3): the two traces and the trunk make a cycle 0.6 long, a knot
+  // (under 0.9).
+  Graph g;
+  addY(g);
+  const int spur = addBranch(g, 0, {{0.03, -0.1, 0}, {0.03, -0.2, 0}, {0.01, -0.28, 0}});
+  ASSERT_EQ(nodeDegrees(g)[0], 4);
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 1);
+  const auto degree = nodeDegrees(g);
+  EXPECT_EQ(degree[0], 3);
+  for (int v = spur; v < spur + 3; ++v)
+    EXPECT_EQ(degree[static_cast<std::size_t>(v)], 0) << v;
+  // The trunk and the arms are untouched.
+  EXPECT_EQ(degree[3], 2);
+  EXPECT_EQ(degree[10], 1);
+}
+
+TEST(DropDoubledTips, ABranchHuggingAnotherTubeAllTheWayGoesHoweverLongTheWayRound)
+{
+  // A branch leaves the left arm at K = (-0.5, 0.5) and comes down beside the trunk, within
+  // 0.1 of its nodes all the way, its end 0.042 from the trunk's node at (0, -0.5). The way
+  // round (K, the junction, down the trunk) is 1.2, longer than a knot's 0.9.
+  Graph g;
+  const int k = addY(g) + 4;
+  const int spur =
+      addBranch(g, k, {{-0.3, 0.2, 0}, {-0.1, -0.1, 0}, {0.02, -0.3, 0}, {0.03, -0.47, 0}});
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 1);
+  const auto degree = nodeDegrees(g);
+  for (int v = spur; v < spur + 4; ++v)
+    EXPECT_EQ(degree[static_cast<std::size_t>(v)], 0) << v;
+  EXPECT_EQ(degree[static_cast<std::size_t>(k)], 2);
+  EXPECT_EQ(independentLoops(g), 0);
+}
+
+TEST(DropDoubledTips, OnlyTheStretchThatHugsAnotherTubeGoes)
+{
+  // A branch from the left arm swings out and comes back to run down beside the trunk for
+  // its last 0.4 (nodes 0.02-0.05 from the trunk's): that stretch goes, and the node before
+  // it, 0.3 from the trunk, is the branch's end.
+  Graph g;
+  const int k = addY(g) + 4;
+  addChain(g, {0, -1.1, 0}, {0, -2, 0}, 10);
+  g.edges.push_back({10, static_cast<int>(g.nodes.size()) - 10}); // the trunk goes on to -2
+  const int branch = addBranch(g, k,
+                               {{-0.8, 0.0, 0}, {-0.6, -0.5, 0}, {-0.3, -0.8, 0}, {-0.05, -1.0, 0},
+                                {-0.03, -1.1, 0}, {-0.03, -1.2, 0}, {-0.02, -1.3, 0}, {-0.02, -1.4, 0}});
+  EXPECT_EQ(dropDoubledTips(g, uniformScales(g), kLoopFactor), 1);
+  const auto degree = nodeDegrees(g);
+  EXPECT_EQ(degree[static_cast<std::size_t>(branch + 2)], 1); // (-0.3, -0.8), the new end
+  for (int v = branch + 3; v < branch + 8; ++v)
+    EXPECT_EQ(degree[static_cast<std::size_t>(v)], 0) << v;
+  EXPECT_EQ(degree[static_cast<std::size_t>(k)], 3);
 }
 
 } // namespace

@@ -6,6 +6,8 @@
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <tuple>
 
@@ -20,6 +22,9 @@ namespace
 constexpr double kMinFacingCos = 0.342;
 // Reach of a join, in units of the larger h of the two ends (that of connectComponents).
 constexpr double kReachFactor = 2.0;
+// A branch hugs another where its nodes are within this many times the reach of a touch from
+// the other's nodes: inside the same tube, on either side of its axis.
+constexpr double kHugFactor = 1.5;
 } // namespace
 
 Eigen::Vector3d
@@ -117,54 +122,98 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
 }
 
 int
-joinTipsTouchingBranches(Graph& g, const NodeScales& scales, double loop_factor)
+dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
 {
-  std::vector<int> component;
-  connectedComponents(g, component);
   const std::vector<std::vector<int>> adj = adjacency(g);
+  std::vector<char> drop(g.nodes.size(), 0);
+  // Distance along the end's own branch (up to its junction or other end) to its nodes:
+  // they are spaced closer than a radius, and those within the knot size are never what it
+  // touches (farther on, a branch may curl back onto itself round a hole).
+  std::vector<double> along(g.nodes.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> own;
+  int dropped = 0;
   // Ends are few and so are nodes (a few per radius of branch): all pairs are cheap.
-  std::vector<std::tuple<double, int, int>> touches;
   for (std::size_t a = 0; a < g.nodes.size(); ++a) {
-    if (adj[a].size() != 1)
+    if (adj[a].size() != 1 || drop[a])
       continue;
+    for (const int w : own)
+      along[static_cast<std::size_t>(w)] = std::numeric_limits<double>::infinity();
+    own.assign(1, static_cast<int>(a));
+    along[a] = 0.0;
+    for (int previous = static_cast<int>(a), current = adj[a][0];;) {
+      along[static_cast<std::size_t>(current)] =
+          along[static_cast<std::size_t>(previous)] +
+          (g.nodes[static_cast<std::size_t>(current)] - g.nodes[static_cast<std::size_t>(previous)]).norm();
+      own.push_back(current);
+      const auto& next = adj[static_cast<std::size_t>(current)];
+      if (next.size() != 2)
+        break;
+      const int following = next[0] == previous ? next[1] : next[0];
+      previous = current;
+      current = following;
+    }
+    const double knot = loop_factor * holeScale(scales, a);
+    // The nearest node the tip touches: within the larger of their radii, not its own
+    // branch's near the tip, and not already dropped.
+    const auto others = [&](std::size_t x) { return along[x] > knot && !drop[x]; };
+    double nearest = std::numeric_limits<double>::infinity();
+    int touched = -1;
     for (std::size_t v = 0; v < g.nodes.size(); ++v) {
-      if (v == a || static_cast<int>(v) == adj[a][0])
+      if (!others(v))
         continue;
       const double d = (g.nodes[v] - g.nodes[a]).norm();
-      if (d > std::max(scales.radius[a], scales.radius[v]))
-        continue;
-      // Within one piece the merge closes a cycle: only a hole of the shape, not the end's
-      // own branch bending back.
-      if (component[a] == component[v] &&
-          !closesHole(g.nodes, adj, static_cast<int>(a), static_cast<int>(v), holeScale(scales, a),
-                      holeScale(scales, v), loop_factor))
-        continue;
-      touches.emplace_back(d, static_cast<int>(a), static_cast<int>(v));
+      if (d <= std::max(scales.radius[a], scales.radius[v]) && d < nearest) {
+        nearest = d;
+        touched = static_cast<int>(v);
+      }
     }
-  }
-  std::sort(touches.begin(), touches.end());
-  // Each end merges once, into the nearest node it touches; a node an end merged into is not
-  // itself merged away afterwards (ends touching each other merge once).
-  std::vector<int> into(g.nodes.size(), -1);
-  std::vector<char> target(g.nodes.size(), 0);
-  int merged = 0;
-  for (const auto& [d, a, v] : touches) {
-    (void)d;
-    const auto ua = static_cast<std::size_t>(a), uv = static_cast<std::size_t>(v);
-    if (into[ua] >= 0 || target[ua] || into[uv] >= 0)
+    if (touched < 0)
       continue;
-    into[ua] = v;
-    target[uv] = 1;
-    ++merged;
+    const auto v = static_cast<std::size_t>(touched);
+    // The stretch of the end's branch, from the tip, whose every node is within the reach
+    // of a touch of some other node: inside another tube, on either side of its axis.
+    const double reach = std::max(scales.radius[a], scales.radius[v]);
+    std::size_t hugging = 0;
+    for (; hugging < own.size(); ++hugging) {
+      const auto uw = static_cast<std::size_t>(own[hugging]);
+      if (uw != a && adj[uw].size() != 2)
+        break;
+      bool near = false;
+      for (std::size_t x = 0; x < g.nodes.size() && !near; ++x)
+        near = others(x) && (g.nodes[x] - g.nodes[uw]).norm() <= kHugFactor * reach;
+      if (!near)
+        break;
+    }
+    const bool to_junction =
+        hugging < own.size() && adj[static_cast<std::size_t>(own[hugging])].size() >= 3;
+    std::size_t gone = 0;
+    if (hugging > 0 &&
+        (to_junction || along[static_cast<std::size_t>(own[hugging - 1])] >= 2.0 * holeScale(scales, a))) {
+      // A second trace of the tube it hugs, however long the way round: the hugging
+      // stretch goes.
+      gone = hugging;
+    } else if (!std::isfinite(along[v]) && adj[static_cast<std::size_t>(own.back())].size() >= 3 &&
+               !closesHole(g.nodes, adj, static_cast<int>(a), touched, holeScale(scales, a),
+                           holeScale(scales, v), loop_factor)) {
+      // A knot with another branch from the same junction: the end's branch, short, runs
+      // back beside it to that junction, and goes up to it.
+      gone = own.size() - 1;
+    }
+    if (gone == 0)
+      continue;
+    for (std::size_t k = 0; k < gone; ++k)
+      drop[static_cast<std::size_t>(own[k])] = 1;
+    ++dropped;
   }
-  if (merged == 0)
+  if (dropped == 0)
     return 0;
-  for (auto& e : g.edges)
-    for (auto& v : e)
-      if (into[static_cast<std::size_t>(v)] >= 0)
-        v = into[static_cast<std::size_t>(v)];
+  std::vector<Edge> kept;
+  for (const Edge& e : g.edges)
+    if (!drop[static_cast<std::size_t>(e[0])] && !drop[static_cast<std::size_t>(e[1])])
+      kept.push_back(e);
+  g.edges = std::move(kept);
   normalizeEdges(g);
-  return merged;
+  return dropped;
 }
 
 } // namespace l1skeleton

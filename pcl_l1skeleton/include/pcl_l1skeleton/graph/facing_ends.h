@@ -58,27 +58,34 @@ continuesFreeEnd(const Graph& graph,
 int
 joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
 
-/** \brief Merge each free end that touches another branch into the node it touches, which
- *  becomes a junction.
+/** \brief Drop the free ends whose branch is a second trace of another branch's tube.
  *
- * Tracing can stop a branch short of the branch it meets (one side of a corner of the cube
- * seen from one view), and extendTips() then carries the tip along the surface until it
- * lies on the other branch, but with no edge to it. A free end a touches a node v when they
- * are at most the larger of their local radii apart: a lies inside v's tube. The authors'
- * program does the same ("a branch whose interior is touched by another branch's end is
- * split there").
+ * Tracing sometimes follows one tube twice from a junction, on either side of its axis,
+ * and one trace ends beside the other; or a branch runs into a tube beside the branch
+ * already there. Left alone, the second trace is a spur that re-centering then lays onto
+ * the first (a 3000-point torus of the CLI tests showed a junction and an end so in 9 of 20
+ * sampling seeds).
  *
- * Within one component the merge closes a cycle, and is made only when that cycle is a
- * hole of the shape (closesHole with loop_factor): never for an end that lies near the
- * nodes of its own branch, or bends back onto it. Each end merges into the nearest node it
- * touches, nearest pairs first. The end node is left without edges (compact the graph
- * afterwards).
+ * A free end a touches a node v when they are at most the larger of their local radii
+ * apart (a lies inside v's tube) and v is not one of the nodes of a's own branch within the
+ * knot size (loop_factor times a's scale along it), which are spaced closer than a radius.
+ * Then, against the nearest node it touches:
+ * - when a's branch hugs another tube from the tip (every node within 1.5 times the touch
+ *   distance of some other node) for twice a's scale, or all the way to its junction, the
+ *   hugging stretch is removed;
+ * - when a's branch, back to its junction, and v's form a knot (the cycle a merge would
+ *   close is no hole: closesHole with loop_factor), a's branch is removed up to that
+ *   junction;
+ * - otherwise (a branch meeting another at a corner or a T, or curling onto itself) it
+ *   stays. Such ends are not joined to what they touch: on the 100K tree a mis-traced
+ *   branch that ran into the trunk would close a false loop.
+ * Removed nodes are left without edges (compact the graph afterwards).
  * \param[in,out] graph the skeleton
  * \param[in] scales per node the radius and the h at which it formed
  * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
- * \return the number of ends merged */
+ * \return the number of ends whose branch was cut back */
 int
-joinTipsTouchingBranches(Graph& graph, const NodeScales& scales, double loop_factor);
+dropDoubledTips(Graph& graph, const NodeScales& scales, double loop_factor);
 
 } // namespace l1skeleton
 } // namespace pcl
