@@ -1,6 +1,7 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
+#include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
@@ -132,7 +133,16 @@ dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
   std::vector<double> along(g.nodes.size(), std::numeric_limits<double>::infinity());
   std::vector<int> own;
   int dropped = 0;
-  // Ends are few and so are nodes (a few per radius of branch): all pairs are cheap.
+  // The nodes in a grid: a touch and a hug look no farther than 1.5 times the largest radius.
+  double r_max = 0.0;
+  for (const double r : scales.radius)
+    r_max = std::max(r_max, r);
+  if (!(r_max > 0.0) || !std::isfinite(r_max))
+    return 0;
+  UniformGrid grid;
+  grid.build(g.nodes, kHugFactor * r_max);
+  std::vector<int> idx;
+  std::vector<double> d2;
   for (std::size_t a = 0; a < g.nodes.size(); ++a) {
     if (adj[a].size() != 1 || drop[a])
       continue;
@@ -158,11 +168,13 @@ dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
     const auto others = [&](std::size_t x) { return along[x] > knot && !drop[x]; };
     double nearest = std::numeric_limits<double>::infinity();
     int touched = -1;
-    for (std::size_t v = 0; v < g.nodes.size(); ++v) {
-      if (!others(v))
-        continue;
-      const double d = (g.nodes[v] - g.nodes[a]).norm();
-      if (d <= std::max(scales.radius[a], scales.radius[v]) && d < nearest) {
+    grid.radiusSearch(g.nodes[a], std::max(scales.radius[a], r_max), idx, d2);
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const auto v = static_cast<std::size_t>(idx[k]);
+      const double d = std::sqrt(d2[k]);
+      // Ties go to the lower index, whatever order the grid lists them in.
+      if (others(v) && d <= std::max(scales.radius[a], scales.radius[v]) &&
+          (d < nearest || (d == nearest && static_cast<int>(v) < touched))) {
         nearest = d;
         touched = static_cast<int>(v);
       }
@@ -178,9 +190,10 @@ dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
       const auto uw = static_cast<std::size_t>(own[hugging]);
       if (uw != a && adj[uw].size() != 2)
         break;
+      grid.radiusSearch(g.nodes[uw], kHugFactor * reach, idx, d2);
       bool near = false;
-      for (std::size_t x = 0; x < g.nodes.size() && !near; ++x)
-        near = others(x) && (g.nodes[x] - g.nodes[uw]).norm() <= kHugFactor * reach;
+      for (std::size_t k = 0; k < idx.size() && !near; ++k)
+        near = others(static_cast<std::size_t>(idx[k]));
       if (!near)
         break;
     }
