@@ -568,7 +568,7 @@ TEST(AlignTips, ATipWithinTheDataKeepsItsDistanceAlongTheAxis)
   EXPECT_EQ(t.graph.nodes[2], Eigen::Vector3d(0.0, 0.0, 0.8));
 }
 
-TEST(AlignTips, EndsBehindTheirBranchOrAtAJunctionStay)
+TEST(AlignTips, EndsBehindTheirBranchAtAJunctionOrWithoutDataAheadStay)
 {
   // A tip that folds back behind its neighbour has no direction to follow.
   TubeEnd back = openTubeWithTip({0.05, 0.0, 0.75});
@@ -582,6 +582,13 @@ TEST(AlignTips, EndsBehindTheirBranchOrAtAJunctionStay)
   fork.radius.push_back(0.1);
   EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(fork.graph, fork.radius, fork.points, search), 0);
   EXPECT_EQ(fork.graph.nodes[3], Eigen::Vector3d(0.07, 0.0, 0.9));
+  // With no input point ahead of its neighbour, nothing bounds the tip: it does not fall
+  // onto the neighbour, it stays.
+  TubeEnd bare = openTubeWithTip({0.07, 0.0, 1.05});
+  const Points none;
+  const BruteForceSearch empty(none);
+  EXPECT_EQ(pcl::l1skeleton::alignTipsWithBranches(bare.graph, bare.radius, none, empty), 0);
+  EXPECT_EQ(bare.graph.nodes[3], Eigen::Vector3d(0.07, 0.0, 1.05));
 }
 
 } // namespace

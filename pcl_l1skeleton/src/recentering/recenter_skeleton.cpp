@@ -113,19 +113,19 @@ alignTipsWithBranches(Graph& g,
       if (t > 0.0 && (v - t * d).norm() <= tube)
         ahead.push_back(t);
     }
-    double reach = 0.0;
-    if (!ahead.empty()) {
-      const double last = *std::max_element(ahead.begin(), ahead.end()) - 0.25 * radius[a];
-      double sum = 0.0;
-      int count = 0;
-      for (const double t : ahead)
-        if (t >= last) {
-          sum += t;
-          ++count;
-        }
-      reach = sum / count;
-    }
-    s = std::min(s, reach);
+    // No point ahead (a radius of 0, or no data there): no axis to follow and nothing to
+    // bound the tip by; it stays rather than fall onto a.
+    if (ahead.empty())
+      continue;
+    const double last = *std::max_element(ahead.begin(), ahead.end()) - 0.25 * radius[a];
+    double sum = 0.0;
+    int count = 0;
+    for (const double t : ahead)
+      if (t >= last) {
+        sum += t;
+        ++count;
+      }
+    s = std::min(s, sum / count);
     const Eigen::Vector3d tip = g.nodes[a] + s * d;
     if (tip != g.nodes[e]) {
       g.nodes[e] = tip;

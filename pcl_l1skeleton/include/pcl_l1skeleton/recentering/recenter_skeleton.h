@@ -45,7 +45,8 @@ recenterSkeleton(Graph& graph,
  * two nodes a, b behind the tip e, re-centred, give the axis d = (a - b) / |a - b|; e moves
  * to a + s d with s = (e - a) . d, but s at most as far as the input points within 1.5
  * radius of the axis ahead of a reach along d (the mean of their last quarter radius). An end whose neighbour is not inside a
- * branch (degree 2), or that lies behind a, stays.
+ * branch (degree 2), that lies behind a, or that has no input point ahead of a in that
+ * tube, stays.
  * \param[in,out] graph the skeleton
  * \param[in] radius per node local radius
  * \param[in] points input points
