@@ -4,9 +4,9 @@
  * joinFacingEnds and freeEndDirection on graphs laid by hand: pieces of one branch on
  * either side of a gap in the data are joined, and so are the ends of one ring's arc; ends
  * side by side, ends turned away, ends out of reach and ends whose way round is short (a
- * knot) are not. dropDoubledTips: an end lying on another branch becomes a
- * junction there, across one component (closing a hole) or two; an end out of touch, or
- * touching its own branch a short way back, is left.
+ * knot) are not. dropDoubledTips: a branch that traces another's tube a second time, from
+ * its junction or hugging it, is cut back; a corner, a T, a hook, an end out of touch and
+ * an end touching its own branch a short way back stay.
  */
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>

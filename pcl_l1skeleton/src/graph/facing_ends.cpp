@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/uniform_grid.h>
+#include <pcl_l1skeleton/graph/branch_walk.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
@@ -31,28 +32,11 @@ constexpr double kHugFactor = 1.5;
 Eigen::Vector3d
 freeEndDirection(const Graph& g, const std::vector<std::vector<int>>& adj, int a, double span)
 {
-  int previous = -1, current = a;
-  double walked = 0.0;
-  while (walked < span) {
-    const auto& next_nodes = adj[static_cast<std::size_t>(current)];
-    // Walk on through nodes of degree 2 only: at a junction or another end the branch stops.
-    if (current != a && next_nodes.size() != 2)
-      break;
-    int next = -1;
-    for (const int w : next_nodes)
-      if (w != previous) {
-        next = w;
-        break;
-      }
-    if (next < 0)
-      break;
-    walked += (g.nodes[static_cast<std::size_t>(next)] - g.nodes[static_cast<std::size_t>(current)])
-                  .norm();
-    previous = current;
-    current = next;
-  }
+  if (adj[static_cast<std::size_t>(a)].empty())
+    return Eigen::Vector3d::Zero();
+  const BranchWalk w = walkBranch(g, adj, a, adj[static_cast<std::size_t>(a)][0], span);
   const Eigen::Vector3d d =
-      g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(current)];
+      g.nodes[static_cast<std::size_t>(a)] - g.nodes[static_cast<std::size_t>(w.nodes.back())];
   const double length = d.norm();
   return length > 0.0 ? Eigen::Vector3d(d / length) : Eigen::Vector3d::Zero();
 }
@@ -148,20 +132,12 @@ dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
       continue;
     for (const int w : own)
       along[static_cast<std::size_t>(w)] = std::numeric_limits<double>::infinity();
+    const BranchWalk walk = walkBranch(g, adj, static_cast<int>(a), adj[a][0]);
     own.assign(1, static_cast<int>(a));
+    own.insert(own.end(), walk.nodes.begin(), walk.nodes.end());
     along[a] = 0.0;
-    for (int previous = static_cast<int>(a), current = adj[a][0];;) {
-      along[static_cast<std::size_t>(current)] =
-          along[static_cast<std::size_t>(previous)] +
-          (g.nodes[static_cast<std::size_t>(current)] - g.nodes[static_cast<std::size_t>(previous)]).norm();
-      own.push_back(current);
-      const auto& next = adj[static_cast<std::size_t>(current)];
-      if (next.size() != 2)
-        break;
-      const int following = next[0] == previous ? next[1] : next[0];
-      previous = current;
-      current = following;
-    }
+    for (std::size_t k = 0; k < walk.nodes.size(); ++k)
+      along[static_cast<std::size_t>(walk.nodes[k])] = walk.arc[k];
     const double knot = loop_factor * holeScale(scales, a);
     // The nearest node the tip touches: within the larger of their radii, not its own
     // branch's near the tip, and not already dropped.

@@ -1,6 +1,8 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
+#include <pcl_l1skeleton/common/points_ahead.h>
+#include <pcl_l1skeleton/graph/branch_walk.h>
 #include <pcl_l1skeleton/graph/junction_refinement.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 
@@ -16,39 +18,6 @@ namespace l1skeleton
 {
 namespace
 {
-// The nodes of one branch walked from a node through its neighbour `first`, with the arc
-// length from the start to each, until the next node that is not inside a branch.
-struct Walk
-{
-  std::vector<int> nodes;
-  std::vector<double> arc;
-  bool reached_junction = false;
-};
-
-Walk
-walkBranch(const Graph& g, const std::vector<std::vector<int>>& adj, int start, int first, double max_arc)
-{
-  Walk w;
-  int prev = start, cur = first;
-  double arc = 0.0;
-  for (;;) {
-    arc += (g.nodes[static_cast<std::size_t>(cur)] - g.nodes[static_cast<std::size_t>(prev)]).norm();
-    w.nodes.push_back(cur);
-    w.arc.push_back(arc);
-    const auto& n = adj[static_cast<std::size_t>(cur)];
-    if (n.size() != 2) {
-      w.reached_junction = n.size() > 2;
-      break;
-    }
-    if (arc > max_arc || cur == start)
-      break;
-    const int next = n[0] == prev ? n[1] : n[0];
-    prev = cur;
-    cur = next;
-  }
-  return w;
-}
-
 // Centroid and principal direction of some nodes; false when they do not define a line.
 bool
 fitLine(const Graph& g, const std::vector<int>& nodes, Eigen::Vector3d& centre, Eigen::Vector3d& dir)
@@ -85,11 +54,11 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     const double h = scales.h[j];
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    std::vector<std::pair<int, Walk>> walks;
+    std::vector<std::pair<int, BranchWalk>> walks;
     std::vector<double> begins;
     int lines = 0;
     for (const int n : adj[j]) {
-      Walk w = walkBranch(g, adj, static_cast<int>(j), n, 2.0 * h);
+      BranchWalk w = walkBranch(g, adj, static_cast<int>(j), n, 2.0 * h);
       // The rounded part is about h/2 long; a branch shorter than h keeps its outer half.
       const double total = w.arc.back();
       const double begin = std::min(0.5 * h, 0.5 * total), end = std::min(2.0 * h, total);
@@ -120,7 +89,7 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     std::vector<std::pair<int, int>> cuts; // (first node kept, last node dropped or -1)
     bool ok = true;
     for (std::size_t c = 0; c < walks.size() && ok; ++c) {
-      const Walk& w = walks[c].second;
+      const BranchWalk& w = walks[c].second;
       std::size_t k = 0;
       while (k < w.nodes.size() && w.arc[k] < begins[c] && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
         ++k;
@@ -176,13 +145,12 @@ extendTips(Graph& g, const NodeScales& scales, const Points& points, const Neigh
 {
   int moved = 0;
   const auto adj = adjacency(g);
-  std::vector<int> idx;
-  std::vector<double> d2;
+  std::vector<double> ahead;
   for (std::size_t e = 0; e < g.nodes.size(); ++e) {
     if (adj[e].size() != 1)
       continue;
     const double h = scales.h[e];
-    const Walk w = walkBranch(g, adj, static_cast<int>(e), adj[e][0], h);
+    const BranchWalk w = walkBranch(g, adj, static_cast<int>(e), adj[e][0], h);
     std::vector<int> fit{static_cast<int>(e)};
     std::vector<double> radii;
     for (std::size_t k = 0; k < w.nodes.size(); ++k)
@@ -198,18 +166,10 @@ extendTips(Graph& g, const NodeScales& scales, const Points& points, const Neigh
     // The tube radius from the nodes behind the tip (the tip's own sees only the cap).
     std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
     const double r = radii[radii.size() / 2];
-    search.radiusSearch(g.nodes[e], h + r, idx, d2);
     // The surface ahead of the end is continuous: follow it while consecutive points along
     // the line are closer than a quarter radius, so that isolated outliers beyond the tip
     // do not pull it out.
-    std::vector<double> ahead;
-    for (const int j : idx) {
-      const Eigen::Vector3d v = points[static_cast<std::size_t>(j)] - g.nodes[e];
-      const double t = v.dot(d);
-      if (t > 0.0 && (v - t * d).norm() <= 1.5 * r)
-        ahead.push_back(t);
-    }
-    std::sort(ahead.begin(), ahead.end());
+    pointsAhead(points, search, g.nodes[e], d, h + r, 1.5 * r, ahead);
     double reach = 0.0;
     for (const double t : ahead) {
       if (t - reach > 0.25 * r)

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/common/points_ahead.h>
 #include <pcl_l1skeleton/graph/branch_resampling.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/recentering/recenter_skeleton.h>
@@ -83,8 +84,7 @@ alignTipsWithBranches(Graph& g,
 {
   const auto adj = adjacency(g);
   int moved = 0;
-  std::vector<int> idx;
-  std::vector<double> d2;
+  std::vector<double> ahead;
   for (std::size_t e = 0; e < g.nodes.size(); ++e) {
     if (adj[e].size() != 1)
       continue;
@@ -105,19 +105,12 @@ alignTipsWithBranches(Graph& g,
     // (the fits' noise) moves the farthest point of an open rim on by r phi, and the
     // mean of the rim not at all.
     const double tube = 1.5 * radius[a];
-    search.radiusSearch(g.nodes[a], std::hypot(s, tube), idx, d2);
-    std::vector<double> ahead;
-    for (const int j : idx) {
-      const Eigen::Vector3d v = points[static_cast<std::size_t>(j)] - g.nodes[a];
-      const double t = v.dot(d);
-      if (t > 0.0 && (v - t * d).norm() <= tube)
-        ahead.push_back(t);
-    }
+    pointsAhead(points, search, g.nodes[a], d, std::hypot(s, tube), tube, ahead);
     // No point ahead (a radius of 0, or no data there): no axis to follow and nothing to
     // bound the tip by; it stays rather than fall onto a.
     if (ahead.empty())
       continue;
-    const double last = *std::max_element(ahead.begin(), ahead.end()) - 0.25 * radius[a];
+    const double last = ahead.back() - 0.25 * radius[a];
     double sum = 0.0;
     int count = 0;
     for (const double t : ahead)
