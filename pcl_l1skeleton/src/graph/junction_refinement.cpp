@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <set>
 
@@ -18,6 +19,16 @@ namespace l1skeleton
 {
 namespace
 {
+// An elbow is made where the junction lies off a branch's line by more than this many
+// local radii: outside the branch's own tube, which a straight edge from the junction would
+// then leave through its side. Closer, the straight edge stays in the tube.
+constexpr double kElbowRatio = 1.0;
+// ... and only on a branch whose line is within 45 degrees of another's at the junction
+// (cos 45 degrees): branches that leave side by side, as legs from a pelvis. Where the
+// lines cross at a wider angle the junction is where they meet, and a foot off a line is a
+// bend of that branch, which an elbow would turn into a kink.
+const double kSideBySideCos = std::sqrt(0.5);
+
 // Centroid and principal direction of some nodes; false when they do not define a line.
 bool
 fitLine(const Graph& g, const std::vector<int>& nodes, Eigen::Vector3d& centre, Eigen::Vector3d& dir)
@@ -56,6 +67,8 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     std::vector<std::pair<int, BranchWalk>> walks;
     std::vector<double> begins;
+    // Each branch's line (centre, direction); a NaN centre where its nodes define none.
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> lines_of;
     int lines = 0;
     for (const int n : adj[j]) {
       BranchWalk w = walkBranch(g, adj, static_cast<int>(j), n, 2.0 * h);
@@ -68,7 +81,9 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
         if (w.arc[k] >= begin && w.arc[k] <= end && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
           fit.push_back(w.nodes[k]);
       Eigen::Vector3d c, d;
+      lines_of.emplace_back(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()), Eigen::Vector3d::Zero());
       if (fitLine(g, fit, c, d)) {
+        lines_of.back() = {c, d};
         const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - d * d.transpose();
         a += proj;
         b += proj * c;
@@ -86,7 +101,8 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     if (!p.allFinite() || (p - g.nodes[j]).norm() > h)
       continue;
     // Replace the rounded part of each branch (nodes closer than h/2 along it) by one edge.
-    std::vector<std::pair<int, int>> cuts; // (first node kept, last node dropped or -1)
+    std::vector<std::pair<int, int>> cuts; // (first node kept, its place in the walk or -1 at 0)
+    std::vector<Eigen::Vector3d> elbows;   // NaN: a straight edge from the junction
     bool ok = true;
     for (std::size_t c = 0; c < walks.size() && ok; ++c) {
       const BranchWalk& w = walks[c].second;
@@ -101,8 +117,29 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
         if (touched.count(w.nodes[i]))
           ok = false;
       const int keep = w.nodes[k];
-      if (!inside.segmentInside(p, scales.radius[j], g.nodes[static_cast<std::size_t>(keep)], scales.radius[static_cast<std::size_t>(keep)]))
+      const auto uk = static_cast<std::size_t>(keep);
+      // Side by side with another branch, a branch leaves the junction square to its line
+      // (at the hip, not straight from the pelvis's middle), when there is a node of its
+      // rounded part to put at that corner.
+      Eigen::Vector3d elbow = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+      const Eigen::Vector3d& lc = lines_of[c].first;
+      const Eigen::Vector3d& ld = lines_of[c].second;
+      bool side_by_side = false;
+      for (std::size_t o = 0; o < lines_of.size() && lc.allFinite(); ++o)
+        side_by_side |= o != c && lines_of[o].first.allFinite() && std::abs(lines_of[o].second.dot(ld)) >= kSideBySideCos;
+      if (k > 0 && side_by_side) {
+        const Eigen::Vector3d foot = lc + (p - lc).dot(ld) * ld;
+        const double off = (foot - p).norm();
+        // The node kept lies beyond the foot, seen from the junction.
+        const Eigen::Vector3d out = (g.nodes[uk] - p).dot(ld) >= 0.0 ? ld : Eigen::Vector3d(-ld);
+        if (off > kElbowRatio * scales.radius[uk] && off <= h && (g.nodes[uk] - foot).dot(out) > 0.0 &&
+            inside.segmentInside(p, scales.radius[j], foot, scales.radius[uk]) &&
+            inside.segmentInside(foot, scales.radius[uk], g.nodes[uk], scales.radius[uk]))
+          elbow = foot;
+      }
+      if (!elbow.allFinite() && !inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk]))
         ok = false;
+      elbows.push_back(elbow);
       cuts.emplace_back(keep, k > 0 ? static_cast<int>(k) : -1);
     }
     if (!ok)
@@ -117,6 +154,15 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
         const int v = w.nodes[static_cast<std::size_t>(i)];
         removed.push_back({std::min(prev, v), std::max(prev, v)});
         prev = v;
+      }
+      if (elbows[c].allFinite()) {
+        // The last node of the rounded part becomes the elbow: the branch leaves the
+        // junction square to its own line, as a leg leaves the pelvis at the hip.
+        const int v = w.nodes[static_cast<std::size_t>(dropped - 1)];
+        g.nodes[static_cast<std::size_t>(v)] = elbows[c];
+        added.push_back({std::min(static_cast<int>(j), v), std::max(static_cast<int>(j), v)});
+        added.push_back({std::min(v, cuts[c].first), std::max(v, cuts[c].first)});
+        continue;
       }
       added.push_back({static_cast<int>(j), cuts[c].first});
     }

@@ -21,6 +21,13 @@ namespace l1skeleton
  * the lines (least squares, held near its old place for lines that are nearly parallel, as
  * the two halves of a rod at a T), when that point is within h and inside the shape, and the
  * rounded part of each branch is replaced by a straight edge to it.
+ *
+ * Branches that leave side by side (their lines within 45 degrees of each other, as legs
+ * from a pelvis) pass by the junction rather than through it: each of them whose line
+ * lies more than a radius from the junction leaves it square to that line instead,
+ * through an elbow at the junction's foot on the line (the last node of its rounded part,
+ * moved there), when both legs of the elbow stay inside the shape. A straight edge would
+ * cut through the crotch, outside both legs.
  * \param[in,out] graph the skeleton (nodes of the rounded parts lose their edges)
  * \param[in] scales per node radius and h
  * \param[in] inside the test that new edges stay in the shape
