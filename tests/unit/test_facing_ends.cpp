@@ -32,6 +32,7 @@ using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::NodeScales;
 using unit::addArc;
 using unit::addChain;
+using unit::hasEdge;
 using unit::kPi;
 
 // The hole rule's factor, as the skeletonizer passes it: cycles shorter than 6 scales
@@ -47,15 +48,6 @@ uniformScales(const Graph& g)
   s.radius.assign(g.nodes.size(), 0.1);
   s.h.assign(g.nodes.size(), 0.3);
   return s;
-}
-
-bool
-hasEdge(const Graph& g, int a, int b)
-{
-  for (const Edge& e : g.edges)
-    if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a))
-      return true;
-  return false;
 }
 
 int

@@ -25,8 +25,6 @@
 
 namespace
 {
-using pcl::l1skeleton::adjacency;
-using pcl::l1skeleton::Edge;
 using pcl::l1skeleton::extendTips;
 using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::GridSearch;
@@ -35,6 +33,7 @@ using pcl::l1skeleton::NodeScales;
 using pcl::l1skeleton::Points;
 using pcl::l1skeleton::refineJunctions;
 using unit::addChain;
+using unit::hasEdge;
 using unit::kPi;
 
 // Rings of points round the segment a-b, `per_ring` points each, one every `step` along it.
@@ -73,15 +72,6 @@ firstBeyond(const Graph& g, int from, int first, double half_h)
     ++v;
   }
   return v;
-}
-
-bool
-hasEdge(const Graph& g, int a, int b)
-{
-  for (const Edge& e : g.edges)
-    if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a))
-      return true;
-  return false;
 }
 
 // Three branches in the xy plane at 120 degrees from the origin, tubes of radius 0.2 and

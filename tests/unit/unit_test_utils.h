@@ -198,4 +198,14 @@ addArc(pcl::l1skeleton::Graph& g, double r, int from_deg, int to_deg, int step_d
   return first;
 }
 
+/** \brief Whether the graph has an edge between a and b, in either direction. */
+inline bool
+hasEdge(const pcl::l1skeleton::Graph& g, int a, int b)
+{
+  for (const pcl::l1skeleton::Edge& e : g.edges)
+    if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a))
+      return true;
+  return false;
+}
+
 } // namespace unit
