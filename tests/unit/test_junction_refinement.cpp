@@ -195,6 +195,36 @@ TEST(RefineJunctions, NoElbowForLegsWithinARadiusOfTheJunction)
     EXPECT_TRUE(hasEdge(f.g, 0, f.leg[s] + 2));
 }
 
+TEST(RefineJunctions, AnElbowDoesNotMakeARejectedJunctionAcceptable)
+{
+  // Thin tubes (radius 0.1), legs 0.8 to either side, and traces that run in diagonally
+  // all the way to (+-0.8, 0, -0.8): the straight edge from the junction to the first node
+  // beyond the rounded part (h = 2) crosses the empty crotch, 0.3 from every surface. The
+  // elbows through the hips would stay inside, but the junction is left as it was.
+  Points q;
+  addRings(q, {0, 0, 0}, {0, 0, 2.5}, 0.1, 0.02, 24);
+  addRings(q, {-0.8, 0, 0}, {0.8, 0, 0}, 0.1, 0.02, 24);
+  Graph g;
+  g.nodes.push_back(Eigen::Vector3d::Zero());
+  g.edges.push_back({0, addChain(g, {0, 0, 0.15}, {0, 0, 2.4}, 16)});
+  for (const double x : {0.8, -0.8}) {
+    addRings(q, {x, 0, 0}, {x, 0, -5.0}, 0.1, 0.02, 24);
+    const int diagonal = addChain(g, {0.25 * x, 0, -0.2}, {0.75 * x, 0, -0.6}, 3);
+    const int line = addChain(g, {x, 0, -0.8}, {x, 0, -4.8}, 21);
+    g.edges.push_back({0, diagonal});
+    g.edges.push_back({diagonal + 2, line});
+  }
+  const Graph before = g;
+  const GridSearch search(q, 0.1);
+  const InsideTest inside(search);
+  ASSERT_FALSE(inside.segmentInside(Eigen::Vector3d::Zero(), 0.1, {0.8, 0, -0.8}, 0.1));
+  ASSERT_TRUE(inside.segmentInside(Eigen::Vector3d::Zero(), 0.1, {0.8, 0, 0}, 0.1));
+  ASSERT_TRUE(inside.segmentInside({0.8, 0, 0}, 0.1, {0.8, 0, -0.8}, 0.1));
+  EXPECT_EQ(refineJunctions(g, uniformScales(g, 0.1, 2.0), inside), 0);
+  EXPECT_EQ(g.nodes, before.nodes);
+  EXPECT_EQ(g.edges.size(), before.edges.size());
+}
+
 TEST(RefineJunctions, NoElbowAtAT)
 {
   // A rod along x with a rung up y from its middle; the junction a little off the rod.

@@ -137,7 +137,11 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
             inside.segmentInside(foot, scales.radius[uk], g.nodes[uk], scales.radius[uk]))
           elbow = foot;
       }
-      if (!elbow.allFinite() && !inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk]))
+      // The junction moves only where the straight edge would be inside too: an elbow
+      // improves the way a branch reaches an accepted junction, it does not make one
+      // acceptable (a least-squares point on the rim of a thick part, whose straight
+      // edges leave the shape, stays rejected).
+      if (!inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk]))
         ok = false;
       elbows.push_back(elbow);
       cuts.emplace_back(keep, k > 0 ? static_cast<int>(k) : -1);

@@ -27,7 +27,8 @@ namespace l1skeleton
  * lies more than a radius from the junction leaves it square to that line instead,
  * through an elbow at the junction's foot on the line (the last node of its rounded part,
  * moved there), when both legs of the elbow stay inside the shape. A straight edge would
- * cut through the crotch, outside both legs.
+ * cut through the crotch, outside both legs. The elbow only changes how a branch reaches a
+ * junction that moves anyway: one whose straight edges leave the shape stays where it was.
  * \param[in,out] graph the skeleton (nodes of the rounded parts lose their edges)
  * \param[in] scales per node radius and h
  * \param[in] inside the test that new edges stay in the shape
