@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace pcl
@@ -118,6 +118,15 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
           ok = false;
       const int keep = w.nodes[k];
       const auto uk = static_cast<std::size_t>(keep);
+      // The junction moves only where the straight edge would be inside too: an elbow
+      // improves the way a branch reaches an accepted junction, it does not make one
+      // acceptable (a least-squares point on the rim of a thick part, whose straight
+      // edges leave the shape, stays rejected). Tested first, so that a rejected junction
+      // costs no elbow's inside tests.
+      if (!ok || !inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk])) {
+        ok = false;
+        break;
+      }
       // Side by side with another branch, a branch leaves the junction square to its line
       // (at the hip, not straight from the pelvis's middle), when there is a node of its
       // rounded part to put at that corner.
@@ -137,12 +146,6 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
             inside.segmentInside(foot, scales.radius[uk], g.nodes[uk], scales.radius[uk]))
           elbow = foot;
       }
-      // The junction moves only where the straight edge would be inside too: an elbow
-      // improves the way a branch reaches an accepted junction, it does not make one
-      // acceptable (a least-squares point on the rim of a thick part, whose straight
-      // edges leave the shape, stays rejected).
-      if (!inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk]))
-        ok = false;
       elbows.push_back(elbow);
       cuts.emplace_back(keep, k > 0 ? static_cast<int>(k) : -1);
     }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace pcl
@@ -110,15 +111,10 @@ alignTipsWithBranches(Graph& g,
     // bound the tip by; it stays rather than fall onto a.
     if (ahead.empty())
       continue;
-    const double last = ahead.back() - 0.25 * radius[a];
-    double sum = 0.0;
-    int count = 0;
-    for (const double t : ahead)
-      if (t >= last) {
-        sum += t;
-        ++count;
-      }
-    s = std::min(s, sum / count);
+    // ahead is sorted: the last quarter radius is its tail.
+    const auto tail = std::lower_bound(ahead.begin(), ahead.end(), ahead.back() - 0.25 * radius[a]);
+    const double sum = std::accumulate(tail, ahead.end(), 0.0);
+    s = std::min(s, sum / static_cast<double>(ahead.end() - tail));
     const Eigen::Vector3d tip = g.nodes[a] + s * d;
     if (tip != g.nodes[e]) {
       g.nodes[e] = tip;
