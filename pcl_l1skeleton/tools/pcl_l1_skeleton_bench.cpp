@@ -679,11 +679,12 @@ cpuModel()
 const char* const kSyntheticHeader =
     "| shape | points | runs | compute s | core s | cpu s | µs/point | density s | contraction s | "
     "branches s | graph s | recentering s | other s | stages | iterations | samples | "
-    "peak MiB | bytes/point | core MiB | coverage | precision | components | loops | pass |";
+    "peak MiB | bytes/point | core MiB | coverage | precision | centring | length | components | "
+    "loops | junctions | ends | pass |";
 const char* const kSyntheticRule =
     "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-    "---:|---:|---:|---:|---|";
-constexpr int kSyntheticColumns = 24;
+    "---:|---:|---:|---:|---:|---:|---:|---:|---|";
+constexpr int kSyntheticColumns = 28;
 
 /** \brief The timing and memory cells shared by both tables (shape and points excluded). */
 std::vector<std::string>
@@ -788,12 +789,16 @@ printLegend(std::ostream& out)
          "runs. **bytes/point** is it divided by the number of points. **core MiB** is the same "
          "for the core path. Fixed costs (thread stacks, allocator arenas: a few MiB) dominate "
          "the small cases, so bytes/point means most at the large sizes.\n"
-         "- **coverage**, **precision**, **components**, **loops**, **pass**: "
-         "`pcl::l1skeleton::evaluation::evaluate` of the compute path's skeleton against "
-         "`synthetic::toCurveSkeleton(centerline)` with the default options (tolerance = the "
-         "local tube radius); components and loops as found/true; pass is "
+         "- **coverage**, **precision**, **centring**, **length**, **components**, **loops**, "
+         "**junctions**, **ends**, **pass**: `pcl::l1skeleton::evaluation::evaluate` of the "
+         "compute path's skeleton against `synthetic::toCurveSkeleton(centerline)` with the "
+         "default options (tolerance = the local tube radius); centring is the median distance "
+         "to the true centerline over the local radius; length is the skeleton's length over "
+         "the truth's; components, loops, junctions and ends as found/true; pass is "
          "`evaluation::passes` (coverage and precision at least 0.9, one component, the true "
-         "number of loops). Real scans have no truth, so no quality columns.\n"
+         "number of loops). Spurs and detours inside the tube pass that rule, and show in "
+         "centring, length, junctions and ends. Real scans have no truth, so no quality "
+         "columns.\n"
          "- Both paths are checked to return the same graph in every run; a row where they do "
          "not is listed under the table.\n"
          "- A run that exceeds the timeout is killed; the row says so, and the larger sizes of "
@@ -910,8 +915,12 @@ main(int argc, char** argv)
         cells.push_back(cell);
       cells.insert(cells.end(),
                    {format("%.3f", m.coverage), format("%.3f", m.precision),
+                    format("%.3f", m.centring_median),
+                    format("%.2f", m.truth_length > 0.0 ? m.skeleton_length / m.truth_length : 0.0),
                     std::to_string(m.components) + "/" + std::to_string(m.truth_components),
                     std::to_string(m.loops) + "/" + std::to_string(m.truth_loops),
+                    std::to_string(m.junctions) + "/" + std::to_string(m.truth_junctions),
+                    std::to_string(m.ends) + "/" + std::to_string(m.truth_ends),
                     pass ? "yes" : "no"});
       out << row(cells) << "\n" << std::flush;
       per_point[name][n] = 1e6 * c.compute_wall / static_cast<double>(n);

@@ -29,7 +29,8 @@ const std::vector<std::string> kColumns{
     "shape",       "points",        "runs",       "compute s", "core s",        "cpu s",
     "µs/point",    "density s",     "contraction s", "branches s", "graph s",    "recentering s",
     "other s",     "stages",        "iterations", "samples",   "peak MiB",      "bytes/point",
-    "core MiB",    "coverage",      "precision",  "components", "loops",        "pass"};
+    "core MiB",    "coverage",      "precision",  "centring",  "length",        "components",
+    "loops",       "junctions",     "ends",       "pass"};
 
 struct ToolRun
 {
@@ -180,6 +181,11 @@ TEST(BenchTool, PrintsTheHeaderAndAConsistentRow)
   // A torus: one component and one loop in the truth.
   EXPECT_NE(cell("components").find("/1"), std::string::npos) << cell("components");
   EXPECT_NE(cell("loops").find("/1"), std::string::npos) << cell("loops");
+  // ... and neither junctions nor ends.
+  EXPECT_NE(cell("junctions").find("/0"), std::string::npos) << cell("junctions");
+  EXPECT_NE(cell("ends").find("/0"), std::string::npos) << cell("ends");
+  EXPECT_GE(number(cell("centring")), 0.0);
+  EXPECT_GT(number(cell("length")), 0.0);
   EXPECT_TRUE(cell("pass") == "yes" || cell("pass") == "no") << cell("pass");
 }
 
