@@ -31,6 +31,8 @@ Parameters::validate() const
     msg << "initial radius factor must be positive, got " << initial_radius_factor;
   else if (!finite(growth_ratio) || growth_ratio <= 0.0)
     msg << "radius growth ratio (dh / h0) must be positive, got " << growth_ratio;
+  else if (!finite(min_relative_growth) || min_relative_growth < 0.0)
+    msg << "minimum relative radius growth must be 0 or more, got " << min_relative_growth;
   else if (!finite(density_radius_ratio) || density_radius_ratio <= 0.0)
     msg << "density radius ratio (h_d / h0) must be positive, got " << density_radius_ratio;
   else if (sigma_smoothing_k < 1)

@@ -7,6 +7,7 @@
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/density_weights.h>
 #include <pcl_l1skeleton/contraction/point_levels.h>
+#include <pcl_l1skeleton/contraction/stage_radius.h>
 #include <pcl_l1skeleton/graph/branch_resampling.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
@@ -233,7 +234,8 @@ skeletonize(const Points& q,
   auto levels = std::make_unique<const PointLevels>(q, weights, search, p.seed);
   double h = h0;
   for (int stage = 0; stage < p.max_stages; ++stage) {
-    h = h0 + stage * dh;
+    if (stage > 0)
+      h = nextStageRadius(h, h0, dh, p.min_relative_growth, stage);
     if (stage > 0 && h > d_bb)
       break;
     const auto notify = [&](int iteration, bool end) {
@@ -260,6 +262,7 @@ skeletonize(const Points& q,
               stage, h, level, iterations, nb, nbr, nj, nr);
     result.times.branches += seconds(t_phase);
     result.stages = stage + 1;
+    result.h_final = h; // the loop may stop at a radius it does not run
     notify(iterations, true);
     // Fewer moving samples than a branch needs can never form one (the paper stops when
     // all are branch points; a lone bridge would otherwise keep the loop going to d_bb).
@@ -269,7 +272,6 @@ skeletonize(const Points& q,
     if (moving < p.min_branch_size)
       break;
   }
-  result.h_final = h;
   // The nested subsets of Q (about one more copy of it) and the density weights serve the
   // contraction only: freed here, they do not add to the graph phase's own per-point arrays.
   levels.reset();

@@ -153,6 +153,10 @@ options()
                            &S::setInitialRadiusFactor, &S::getInitialRadiusFactor));
     t.push_back(realOption("--growth", "radius growth per stage, as a ratio of h0",
                            &S::setRadiusGrowthRatio, &S::getRadiusGrowthRatio));
+    t.push_back(realOption("--min-relative-growth",
+                           "each stage's radius is at least 1 + X times the last one's; 0: the "
+                           "paper's h0 + k * growth * h0 throughout",
+                           &S::setMinRelativeRadiusGrowth, &S::getMinRelativeRadiusGrowth));
     t.push_back(realOption("--density-radius",
                            "support of the density weights (Section 4.3), as a ratio of h0",
                            &S::setDensityRadiusRatio, &S::getDensityRadiusRatio));

@@ -166,6 +166,8 @@ loadParameters(const ::ros::NodeHandle& nh,
               [&](double v) { s.setInitialRadiusFactor(v); });
   read.number("radius_growth_ratio", [&] { return s.getRadiusGrowthRatio(); },
               [&](double v) { s.setRadiusGrowthRatio(v); });
+  read.number("min_relative_radius_growth", [&] { return s.getMinRelativeRadiusGrowth(); },
+              [&](double v) { s.setMinRelativeRadiusGrowth(v); });
   read.number("density_radius_ratio", [&] { return s.getDensityRadiusRatio(); },
               [&](double v) { s.setDensityRadiusRatio(v); });
   read.integer("sigma_smoothing_k", [&] { return s.getSigmaSmoothingK(); },

@@ -22,7 +22,8 @@ namespace ros1
 /** \brief Read every parameter of pcl::L1MedialSkeleton from the parameter server and apply
  *  it; a parameter that is not set keeps the value the skeleton already has (its getter), so
  *  the class's defaults are the node's. Names are the setters' in snake case: mu,
- *  initial_radius, initial_radius_factor, radius_growth_ratio, density_radius_ratio,
+ *  initial_radius, initial_radius_factor, radius_growth_ratio, min_relative_radius_growth,
+ *  density_radius_ratio,
  *  sigma_smoothing_k, branch_threshold, tracing_cosine, min_branch_size, sample_count,
  *  sample_ratio, min_sample_count, max_iterations_per_stage, convergence_tolerance,
  *  max_stages, density_weighting, recentering, attraction_weight ("l1_median" or

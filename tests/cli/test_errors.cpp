@@ -129,6 +129,7 @@ TEST_F(CliErrors, InvalidParametersExitWithTwoAndNameTheParameter)
       {"--h0", "-1", "initial radius h0"},
       {"--h0-factor", "0", "initial radius factor"},
       {"--growth", "0", "radius growth ratio"},
+      {"--min-relative-growth", "-0.1", "minimum relative radius growth"},
       {"--density-radius", "-2", "density radius ratio"},
       {"--sigma-k", "0", "sigma smoothing K"},
       {"--branch-threshold", "0.2", "branch threshold"},

@@ -218,8 +218,8 @@ protected:
   std::vector<std::string>
   longRun(const std::string& output) const
   {
-    return {input_,   output, "--tolerance", "0", "--growth", "0.05", "--max-stages", "60",
-            "--seed", "3"};
+    return {input_,   output, "--tolerance", "0", "--growth", "0.05", "--min-relative-growth",
+            "0",      "--max-stages", "60", "--seed", "3"};
   }
 
   /** Start a long run to output, wait for its first progress line (the contraction has

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 
 using namespace cli_test;
@@ -148,6 +149,7 @@ TEST_F(CliOptions, HelpListsEveryOptionWithTheLibraryDefault)
       {"--h0", d.initial_radius},
       {"--h0-factor", d.initial_radius_factor},
       {"--growth", d.growth_ratio},
+      {"--min-relative-growth", d.min_relative_growth},
       {"--density-radius", d.density_radius_ratio},
       {"--sigma-k", number(d.sigma_smoothing_k)},
       {"--branch-threshold", d.branch_threshold},
@@ -220,9 +222,12 @@ TEST_F(CliOptions, ProgressLinesFollowTheStagesAndQuietRemovesThem)
     EXPECT_GE(lines[k].iterations, 1);
     EXPECT_LE(lines[k].iterations, d.max_iterations_per_stage);
     if (k > 0) {
-      // h_k = h0 + k * growth * h0 (to the 6 digits printed).
-      EXPECT_NEAR(lines[k].h, lines[0].h * (1.0 + static_cast<double>(k) * d.growth_ratio),
-                  1e-5 * lines[k].h);
+      // h_k = max(h0 + k * growth * h0, (1 + min relative growth) h_{k-1}), to the 6
+      // digits printed.
+      const double additive = lines[0].h * (1.0 + static_cast<double>(k) * d.growth_ratio);
+      EXPECT_NEAR(lines[k].h, std::max(additive, (1.0 + d.min_relative_growth) * lines[k - 1].h),
+                  1e-5 * lines[k].h)
+          << "stage " << k;
     }
   }
 
@@ -276,6 +281,14 @@ TEST_F(CliOptions, SamplingAndStageOptionsShowInTheProgress)
                     defaultSamples(), 3, 2);
   for (std::size_t k = 0; k < lines.size(); ++k)
     EXPECT_NEAR(lines[k].h, 0.05 * static_cast<double>(k + 1), 1e-9) << "stage " << k;
+
+  // A floor on the relative growth above the additive step: h_k = h0 3^k.
+  const auto relative = expect_stages({"--h0", "0.05", "--growth", "0.5", "--min-relative-growth",
+                                       "2", "--max-stages", "3", "--max-iterations", "2"},
+                                      defaultSamples(), 3, 2);
+  ASSERT_EQ(relative.size(), 3u);
+  for (std::size_t k = 0; k < relative.size(); ++k)
+    EXPECT_NEAR(relative[k].h, 0.05 * std::pow(3.0, static_cast<double>(k)), 1e-9) << "stage " << k;
 
   // The automatic h0 is proportional to the factor.
   const auto factor2 =

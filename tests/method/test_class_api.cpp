@@ -19,6 +19,7 @@ TEST(ClassApi, DefaultsAreThePapers)
   EXPECT_DOUBLE_EQ(s.getInitialRadius(), 0.0) << "0 = automatic 2 d_bb / cbrt(N)";
   EXPECT_DOUBLE_EQ(s.getInitialRadiusFactor(), 2.0);
   EXPECT_DOUBLE_EQ(s.getRadiusGrowthRatio(), 0.5);
+  EXPECT_DOUBLE_EQ(s.getMinRelativeRadiusGrowth(), 0.25);
   EXPECT_DOUBLE_EQ(s.getDensityRadiusRatio(), 0.5);
   EXPECT_EQ(s.getSigmaSmoothingK(), 5);
   EXPECT_DOUBLE_EQ(s.getBranchThreshold(), 0.9);
@@ -37,6 +38,7 @@ TEST(ClassApi, SettersAndGettersArePaired)
   s.setInitialRadius(0.3);
   s.setInitialRadiusFactor(1.0);
   s.setRadiusGrowthRatio(0.25);
+  s.setMinRelativeRadiusGrowth(0.1);
   s.setDensityRadiusRatio(0.4);
   s.setSigmaSmoothingK(7);
   s.setBranchThreshold(0.85);
@@ -57,6 +59,7 @@ TEST(ClassApi, SettersAndGettersArePaired)
   EXPECT_DOUBLE_EQ(s.getInitialRadius(), 0.3);
   EXPECT_DOUBLE_EQ(s.getInitialRadiusFactor(), 1.0);
   EXPECT_DOUBLE_EQ(s.getRadiusGrowthRatio(), 0.25);
+  EXPECT_DOUBLE_EQ(s.getMinRelativeRadiusGrowth(), 0.1);
   EXPECT_DOUBLE_EQ(s.getDensityRadiusRatio(), 0.4);
   EXPECT_EQ(s.getSigmaSmoothingK(), 7);
   EXPECT_DOUBLE_EQ(s.getBranchThreshold(), 0.85);

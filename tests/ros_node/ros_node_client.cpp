@@ -107,6 +107,7 @@ TEST(NodeParameters, LoadsWhatTheServerHoldsAndKeepsTheDefaultsElse)
   EXPECT_EQ(sizes.junction_size, 0.0);
   // Not set by the script: the class's defaults.
   EXPECT_EQ(loaded.getInitialRadiusFactor(), defaults.getInitialRadiusFactor());
+  EXPECT_EQ(loaded.getMinRelativeRadiusGrowth(), defaults.getMinRelativeRadiusGrowth());
   EXPECT_EQ(loaded.getBranchThreshold(), defaults.getBranchThreshold());
   EXPECT_EQ(loaded.getMaxStages(), defaults.getMaxStages());
   EXPECT_EQ(loaded.getDensityWeighting(), defaults.getDensityWeighting());

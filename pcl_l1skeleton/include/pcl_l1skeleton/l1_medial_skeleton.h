@@ -152,6 +152,20 @@ public:
     return params_.growth_ratio;
   }
 
+  /** \brief Floor on the relative radius growth per stage: h_{k+1} >= (1 + growth) h_k.
+   *  Default 0.25, which keeps the paper's first four radii (h0 to 2.5 h0) and grows h by a
+   *  quarter after them; 0 gives the paper's h_k = h0 + k dh throughout. */
+  inline void
+  setMinRelativeRadiusGrowth(double growth)
+  {
+    params_.min_relative_growth = growth;
+  }
+  inline double
+  getMinRelativeRadiusGrowth() const
+  {
+    return params_.min_relative_growth;
+  }
+
   /** \brief Support of the density weights as a ratio of h0: h_d = ratio * h0. Default 0.5. */
   inline void
   setDensityRadiusRatio(double ratio)

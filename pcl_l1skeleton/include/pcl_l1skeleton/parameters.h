@@ -34,6 +34,12 @@ struct Parameters
   double initial_radius_factor = 2.0;
   /** \brief Growth of the radius per stage as a ratio of h0: dh = growth_ratio * h0 (0.5). */
   double growth_ratio = 0.5;
+  /** \brief Floor on the relative growth of the radius per stage: h_{k+1} is at least
+   *  (1 + min_relative_growth) h_k (0.25; 0 is the paper's h_k = h0 + k dh). With the
+   *  defaults the first four radii are the paper's (h0 to 2.5 h0); after them the paper's
+   *  steps would shrink below a quarter of h, and many stages at nearly one radius turn
+   *  the thick parts of large scans into spurs (nextStageRadius). */
+  double min_relative_growth = 0.25;
   /** \brief Support of the density weights as a ratio of h0: h_d = density_radius_ratio * h0. */
   double density_radius_ratio = 0.5;
   /** \brief K of Section 4.2: sigma is smoothed over the K nearest samples (5), at the
