@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
+#include <utility>
 
 namespace pcl
 {
@@ -50,6 +52,70 @@ fitLine(const Graph& g, const std::vector<int>& nodes, Eigen::Vector3d& centre, 
   dir = eig.eigenvectors().col(2).normalized();
   return true;
 }
+
+/** One branch at a junction: its walk from the junction, where its rounded part ends
+ *  (begin, as an arc length) and its fitted line, if its nodes define one. */
+struct JunctionBranch
+{
+  BranchWalk walk;
+  double begin = 0.0;
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> line; // centre, direction
+};
+
+/** The branch from junction j through its neighbour n, with the line fitted to its
+ *  degree-2 nodes between the end of the rounded part (about h/2 along it) and 2h. */
+JunctionBranch
+junctionBranch(const Graph& g, const std::vector<std::vector<int>>& adj, int j, int n, double h)
+{
+  JunctionBranch branch;
+  branch.walk = walkBranch(g, adj, j, n, 2.0 * h);
+  const BranchWalk& w = branch.walk;
+  // The rounded part is about h/2 long; a branch shorter than h keeps its outer half.
+  const double total = w.arc.back();
+  branch.begin = std::min(0.5 * h, 0.5 * total);
+  const double end = std::min(2.0 * h, total);
+  std::vector<int> fit;
+  for (std::size_t k = 0; k < w.nodes.size(); ++k)
+    if (w.arc[k] >= branch.begin && w.arc[k] <= end && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
+      fit.push_back(w.nodes[k]);
+  Eigen::Vector3d c, d;
+  if (fitLine(g, fit, c, d))
+    branch.line = std::make_pair(c, d);
+  return branch;
+}
+
+/** Where branch c should meet the junction's new place p through an elbow, if anywhere:
+ *  at p's foot on the branch's line, when that line runs within 45 degrees of another
+ *  branch's (side by side, as legs from a pelvis), lies more than a radius and at most h
+ *  from p, the kept node keep lies beyond the foot, and both segments are inside. */
+std::optional<Eigen::Vector3d>
+elbowOf(const std::vector<JunctionBranch>& branches,
+        std::size_t c,
+        const Eigen::Vector3d& p,
+        double junction_radius,
+        const Eigen::Vector3d& keep,
+        double keep_radius,
+        double h,
+        const InsideTest& inside)
+{
+  if (!branches[c].line)
+    return std::nullopt;
+  const auto& [lc, ld] = *branches[c].line;
+  bool side_by_side = false;
+  for (std::size_t o = 0; o < branches.size(); ++o)
+    side_by_side |= o != c && branches[o].line && std::abs(branches[o].line->second.dot(ld)) >= kSideBySideCos;
+  if (!side_by_side)
+    return std::nullopt;
+  const Eigen::Vector3d foot = lc + (p - lc).dot(ld) * ld;
+  const double off = (foot - p).norm();
+  // The node kept lies beyond the foot, seen from the junction.
+  const Eigen::Vector3d out = (keep - p).dot(ld) >= 0.0 ? ld : Eigen::Vector3d(-ld);
+  if (off > kElbowRatio * keep_radius && off <= h && (keep - foot).dot(out) > 0.0 &&
+      inside.segmentInside(p, junction_radius, foot, keep_radius) &&
+      inside.segmentInside(foot, keep_radius, keep, keep_radius))
+    return foot;
+  return std::nullopt;
+}
 } // namespace
 
 int
@@ -65,31 +131,16 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     const double h = scales.h[j];
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    std::vector<std::pair<int, BranchWalk>> walks;
-    std::vector<double> begins;
-    // Each branch's line (centre, direction); a NaN centre where its nodes define none.
-    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> lines_of;
+    std::vector<JunctionBranch> branches;
     int lines = 0;
     for (const int n : adj[j]) {
-      BranchWalk w = walkBranch(g, adj, static_cast<int>(j), n, 2.0 * h);
-      // The rounded part is about h/2 long; a branch shorter than h keeps its outer half.
-      const double total = w.arc.back();
-      const double begin = std::min(0.5 * h, 0.5 * total), end = std::min(2.0 * h, total);
-      begins.push_back(begin);
-      std::vector<int> fit;
-      for (std::size_t k = 0; k < w.nodes.size(); ++k)
-        if (w.arc[k] >= begin && w.arc[k] <= end && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
-          fit.push_back(w.nodes[k]);
-      Eigen::Vector3d c, d;
-      lines_of.emplace_back(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()), Eigen::Vector3d::Zero());
-      if (fitLine(g, fit, c, d)) {
-        lines_of.back() = {c, d};
-        const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - d * d.transpose();
+      branches.push_back(junctionBranch(g, adj, static_cast<int>(j), n, h));
+      if (const auto& line = branches.back().line) {
+        const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - line->second * line->second.transpose();
         a += proj;
-        b += proj * c;
+        b += proj * line->first;
         ++lines;
       }
-      walks.emplace_back(n, std::move(w));
     }
     if (lines < 2)
       continue;
@@ -102,12 +153,12 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
       continue;
     // Replace the rounded part of each branch (nodes closer than h/2 along it) by one edge.
     std::vector<std::pair<int, int>> cuts; // (first node kept, its place in the walk or -1 at 0)
-    std::vector<Eigen::Vector3d> elbows;   // NaN: a straight edge from the junction
+    std::vector<std::optional<Eigen::Vector3d>> elbows; // none: a straight edge from the junction
     bool ok = true;
-    for (std::size_t c = 0; c < walks.size() && ok; ++c) {
-      const BranchWalk& w = walks[c].second;
+    for (std::size_t c = 0; c < branches.size() && ok; ++c) {
+      const BranchWalk& w = branches[c].walk;
       std::size_t k = 0;
-      while (k < w.nodes.size() && w.arc[k] < begins[c] && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
+      while (k < w.nodes.size() && w.arc[k] < branches[c].begin && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
         ++k;
       if (k == w.nodes.size()) {
         ok = false;
@@ -130,29 +181,14 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
       // Side by side with another branch, a branch leaves the junction square to its line
       // (at the hip, not straight from the pelvis's middle), when there is a node of its
       // rounded part to put at that corner.
-      Eigen::Vector3d elbow = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-      const Eigen::Vector3d& lc = lines_of[c].first;
-      const Eigen::Vector3d& ld = lines_of[c].second;
-      bool side_by_side = false;
-      for (std::size_t o = 0; o < lines_of.size() && lc.allFinite(); ++o)
-        side_by_side |= o != c && lines_of[o].first.allFinite() && std::abs(lines_of[o].second.dot(ld)) >= kSideBySideCos;
-      if (k > 0 && side_by_side) {
-        const Eigen::Vector3d foot = lc + (p - lc).dot(ld) * ld;
-        const double off = (foot - p).norm();
-        // The node kept lies beyond the foot, seen from the junction.
-        const Eigen::Vector3d out = (g.nodes[uk] - p).dot(ld) >= 0.0 ? ld : Eigen::Vector3d(-ld);
-        if (off > kElbowRatio * scales.radius[uk] && off <= h && (g.nodes[uk] - foot).dot(out) > 0.0 &&
-            inside.segmentInside(p, scales.radius[j], foot, scales.radius[uk]) &&
-            inside.segmentInside(foot, scales.radius[uk], g.nodes[uk], scales.radius[uk]))
-          elbow = foot;
-      }
-      elbows.push_back(elbow);
+      elbows.push_back(k > 0 ? elbowOf(branches, c, p, scales.radius[j], g.nodes[uk], scales.radius[uk], h, inside)
+                             : std::nullopt);
       cuts.emplace_back(keep, k > 0 ? static_cast<int>(k) : -1);
     }
     if (!ok)
       continue;
-    for (std::size_t c = 0; c < walks.size(); ++c) {
-      const auto& w = walks[c].second;
+    for (std::size_t c = 0; c < branches.size(); ++c) {
+      const auto& w = branches[c].walk;
       const int dropped = cuts[c].second;
       if (dropped < 0)
         continue; // the first node already lies beyond the rounded part
@@ -162,11 +198,11 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
         removed.push_back({std::min(prev, v), std::max(prev, v)});
         prev = v;
       }
-      if (elbows[c].allFinite()) {
+      if (elbows[c]) {
         // The last node of the rounded part becomes the elbow: the branch leaves the
         // junction square to its own line, as a leg leaves the pelvis at the hip.
         const int v = w.nodes[static_cast<std::size_t>(dropped - 1)];
-        g.nodes[static_cast<std::size_t>(v)] = elbows[c];
+        g.nodes[static_cast<std::size_t>(v)] = *elbows[c];
         added.push_back({std::min(static_cast<int>(j), v), std::max(static_cast<int>(j), v)});
         added.push_back({std::min(v, cuts[c].first), std::max(v, cuts[c].first)});
         continue;
@@ -176,8 +212,8 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     // The nodes this junction rewired (dropped ones and the ones it now links to) are left
     // alone by the other junctions, so two cuts never undo each other on a short branch.
     touched.insert(static_cast<int>(j));
-    for (std::size_t c = 0; c < walks.size(); ++c) {
-      const auto& w = walks[c].second;
+    for (std::size_t c = 0; c < branches.size(); ++c) {
+      const auto& w = branches[c].walk;
       const int last = std::max(cuts[c].second, 0);
       for (int i = 0; i <= last && i < static_cast<int>(w.nodes.size()); ++i)
         touched.insert(w.nodes[static_cast<std::size_t>(i)]);
