@@ -10,6 +10,7 @@
  * child forked after the parent started its thread pool.
  */
 #include <pcl_l1skeleton/common/grid_search.h>
+#include <pcl_l1skeleton/evaluation/report_table.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
@@ -914,13 +915,15 @@ main(int argc, char** argv)
       for (const std::string& cell : timingCells(c))
         cells.push_back(cell);
       cells.insert(cells.end(),
-                   {format("%.3f", m.coverage), format("%.3f", m.precision),
-                    format("%.3f", m.centring_median),
-                    format("%.2f", m.truth_length > 0.0 ? m.skeleton_length / m.truth_length : 0.0),
-                    std::to_string(m.components) + "/" + std::to_string(m.truth_components),
-                    std::to_string(m.loops) + "/" + std::to_string(m.truth_loops),
-                    std::to_string(m.junctions) + "/" + std::to_string(m.truth_junctions),
-                    std::to_string(m.ends) + "/" + std::to_string(m.truth_ends),
+                   {evaluation::fixedDecimals(m.coverage, 3),
+                    evaluation::fixedDecimals(m.precision, 3),
+                    evaluation::fixedDecimals(m.centring_median, 3),
+                    evaluation::fixedDecimals(
+                        m.truth_length > 0.0 ? m.skeleton_length / m.truth_length : 0.0, 2),
+                    evaluation::gotOfTrue(m.components, m.truth_components),
+                    evaluation::gotOfTrue(m.loops, m.truth_loops),
+                    evaluation::gotOfTrue(m.junctions, m.truth_junctions),
+                    evaluation::gotOfTrue(m.ends, m.truth_ends),
                     pass ? "yes" : "no"});
       out << row(cells) << "\n" << std::flush;
       per_point[name][n] = 1e6 * c.compute_wall / static_cast<double>(n);

@@ -240,3 +240,15 @@ TEST(ReportTable, SummaryLine)
   EXPECT_EQ(evaluation::summaryLine(s),
             "Passed 30 of 48; clean+noise passed 14 of 16; median centring error 0.061.");
 }
+
+TEST(ReportTable, CellFormatters)
+{
+  EXPECT_EQ(evaluation::fixedDecimals(0.8956, 3), "0.896");
+  EXPECT_EQ(evaluation::fixedDecimals(1.0, 2), "1.00");
+  EXPECT_EQ(evaluation::fixedDecimals(-2.5, 0), "-2");
+  EXPECT_EQ(evaluation::fixedDecimals(std::numeric_limits<double>::quiet_NaN(), 3), "n/a");
+  EXPECT_EQ(evaluation::fixedDecimals(std::numeric_limits<double>::infinity(), 3), "inf");
+  EXPECT_EQ(evaluation::fixedDecimals(-std::numeric_limits<double>::infinity(), 1), "-inf");
+  EXPECT_EQ(evaluation::gotOfTrue(3, 0), "3/0");
+  EXPECT_EQ(evaluation::gotOfTrue(1, 1), "1/1");
+}

@@ -14,10 +14,8 @@ namespace l1skeleton
 {
 namespace evaluation
 {
-namespace
-{
 std::string
-fixed(double value, int decimals)
+fixedDecimals(double value, int decimals)
 {
   if (std::isnan(value))
     return "n/a";
@@ -34,6 +32,8 @@ gotOfTrue(int got, int truth)
   return std::to_string(got) + "/" + std::to_string(truth);
 }
 
+namespace
+{
 std::string
 link(const std::string& picture)
 {
@@ -94,12 +94,12 @@ syntheticTableRow(const SyntheticCase& c)
   const std::string result = casePasses(c, nullptr) ? "pass" : "FAIL";
   if (!c.ran)
     return row({c.shape, c.degradation, result, "n/a", "n/a", "n/a", "n/a", "n/a", "n/a", "n/a",
-                "n/a", "n/a", fixed(c.peak_mib, 1), link(c.picture)});
-  return row({c.shape, c.degradation, result, fixed(m.coverage, 3), fixed(m.precision, 3),
-              fixed(m.centring_median, 3), fixed(m.centring_p95, 3),
+                "n/a", "n/a", fixedDecimals(c.peak_mib, 1), link(c.picture)});
+  return row({c.shape, c.degradation, result, fixedDecimals(m.coverage, 3), fixedDecimals(m.precision, 3),
+              fixedDecimals(m.centring_median, 3), fixedDecimals(m.centring_p95, 3),
               gotOfTrue(m.components, m.truth_components), gotOfTrue(m.loops, m.truth_loops),
               gotOfTrue(m.junctions, m.truth_junctions), gotOfTrue(m.ends, m.truth_ends),
-              fixed(c.seconds, 2), fixed(c.peak_mib, 1), link(c.picture)});
+              fixedDecimals(c.seconds, 2), fixedDecimals(c.peak_mib, 1), link(c.picture)});
 }
 
 std::string
@@ -116,7 +116,7 @@ scanTableRow(const ScanCase& c)
   const auto count = [&c](long long value) { return c.ran ? std::to_string(value) : "n/a"; };
   return row({c.name, std::to_string(c.points), count(c.nodes), count(c.edges),
               count(c.branches), count(c.junctions), count(c.ends), count(c.loops),
-              count(c.components), c.ran ? fixed(c.seconds, 2) : "n/a", fixed(c.peak_mib, 1),
+              count(c.components), c.ran ? fixedDecimals(c.seconds, 2) : "n/a", fixedDecimals(c.peak_mib, 1),
               link(c.picture)});
 }
 
@@ -150,7 +150,7 @@ summaryLine(const ReportSummary& s)
   return "Passed " + std::to_string(s.passed) + " of " + std::to_string(s.total) +
          "; clean+noise passed " + std::to_string(s.clean_noise_passed) + " of " +
          std::to_string(s.clean_noise_total) + "; median centring error " +
-         fixed(s.median_centring, 3) + ".";
+         fixedDecimals(s.median_centring, 3) + ".";
 }
 
 } // namespace evaluation

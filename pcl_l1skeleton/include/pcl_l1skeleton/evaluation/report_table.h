@@ -14,6 +14,16 @@ namespace l1skeleton
 {
 namespace evaluation
 {
+/** \brief value with the given number of decimals; "n/a" for NaN, "inf" or "-inf" for the
+ *  infinities (a table cell, never a printf of NaN that differs by platform). */
+std::string
+fixedDecimals(double value, int decimals);
+
+/** \brief "got/truth": a count found beside the true one, as the report's and the
+ *  benchmark's tables show components, loops, junctions and ends. */
+std::string
+gotOfTrue(int got, int truth);
+
 /** \brief One synthetic case of the quality report: a shape, a degradation, the scores of
  *  its skeleton and what the run cost. */
 struct SyntheticCase
