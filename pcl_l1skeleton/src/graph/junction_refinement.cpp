@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <set>
 #include <utility>
@@ -155,7 +154,7 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
     std::vector<std::pair<int, int>> cuts; // (first node kept, its place in the walk or -1 at 0)
     std::vector<std::optional<Eigen::Vector3d>> elbows; // none: a straight edge from the junction
     bool ok = true;
-    for (std::size_t c = 0; c < branches.size() && ok; ++c) {
+    for (std::size_t c = 0; c < branches.size(); ++c) {
       const BranchWalk& w = branches[c].walk;
       std::size_t k = 0;
       while (k < w.nodes.size() && w.arc[k] < branches[c].begin && adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
@@ -164,9 +163,11 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
         ok = false;
         break;
       }
-      for (std::size_t i = 0; i <= k; ++i)
-        if (touched.count(w.nodes[i]))
-          ok = false;
+      if (std::any_of(w.nodes.begin(), w.nodes.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                      [&](int v) { return touched.count(v) > 0; })) {
+        ok = false;
+        break;
+      }
       const int keep = w.nodes[k];
       const auto uk = static_cast<std::size_t>(keep);
       // The junction moves only where the straight edge would be inside too: an elbow
@@ -174,7 +175,7 @@ refineJunctions(Graph& g, const NodeScales& scales, const InsideTest& inside)
       // acceptable (a least-squares point on the rim of a thick part, whose straight
       // edges leave the shape, stays rejected). Tested first, so that a rejected junction
       // costs no elbow's inside tests.
-      if (!ok || !inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk])) {
+      if (!inside.segmentInside(p, scales.radius[j], g.nodes[uk], scales.radius[uk])) {
         ok = false;
         break;
       }
