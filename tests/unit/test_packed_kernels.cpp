@@ -258,8 +258,10 @@ TEST(PackedKernels, VectorLoopsGiveTheBitsOfTheirLaneOrder)
   std::vector<UniformGrid::Run> runs;
   for (int trial = 0; trial < 30; ++trial) {
     const double h = rng.uniform(0.2, 0.6);
-    const int skip = static_cast<int>(rng.index(p.size()));
-    const Eigen::Vector3d x = p[static_cast<std::size_t>(skip)] + 0.05 * rng.inBox(-1.0, 1.0);
+    // Trial 0 sits on the last entry of the arrays: its run ends there, so its last entries
+    // cannot be read as one vector (the lane-by-lane path).
+    const int skip = trial == 0 ? packed.index()[packed.size() - 1] : static_cast<int>(rng.index(p.size()));
+    const Eigen::Vector3d x = p[static_cast<std::size_t>(skip)] + (trial == 0 ? 0.0 : 0.05) * rng.inBox(-1.0, 1.0);
     packed.grid().radiusRuns(x, 1.2 * h, runs);
     const lanes::Query q = lanes::query(packed, x, h);
     const lanes::Entries e = lanes::gather(packed, runs, skip);

@@ -140,26 +140,40 @@ struct AttractionLanes
 };
 
 // The loops read the runs where they lie, eight entries at a time; the last entries of
-// each run (fewer than eight) wait in a small buffer that is summed whenever it holds eight,
-// and the buffer's remainder is padded at the end. The lane of an entry thus depends only
-// on the runs, never on the instruction set.
+// each run (fewer than eight) join the held ones, which are summed whenever there are eight,
+// and the remainder is padded at the end. The lane of an entry thus depends only on the
+// runs, never on the instruction set.
+//
+// The held entries stay in registers. A run's last entries are read as one vector (where
+// eight entries exist from them; lane by lane only at the very end of the arrays) and
+// rotated by the count held, so that their first lands on the first free lane: the lanes
+// from the count on complete the held block, and those below it, the entries that did not
+// fit, begin the next one. Rows of small cells through a surface patch hold few entries
+// each, so this path is taken for most entries: the earlier buffer on the stack, filled
+// lane by lane and read back as vectors, stalled on every store it read and cost a third
+// of the attraction loop. The values moved, and so the sums, are the same. (Plain SSE2 has
+// no variable shuffle, so a build without the AVX2 clone rotates lane by lane: there this is
+// a quarter slower than the buffer was.)
 //
 // forEachBlock calls visit(fields, index) for every block of eight entries of the runs:
-// NF float arrays (padded with pads[f]) and, when index is not null, an int array (padded
-// with index_pad).
+// NF float arrays of size entries (padded with pads[f]) and, when index is not null, an
+// int array (padded with index_pad).
 template <std::size_t NF, typename Visit>
 inline void
 forEachBlock(const float* const (&fields)[NF],
              const float (&pads)[NF],
              const int* index,
              int index_pad,
+             std::size_t size,
              const UniformGrid::Run* runs,
              std::size_t num_runs,
              Visit&& visit)
 {
-  float held[NF][2 * kLanes] = {}; // zeroed: the fixed-length moves below read every slot
-  int held_index[2 * kLanes] = {};
-  std::ptrdiff_t count = 0;
+  const V8i lane = {0, 1, 2, 3, 4, 5, 6, 7};
+  const auto entries = static_cast<std::ptrdiff_t>(size);
+  V8f held[NF] = {};
+  V8i held_index{};
+  std::int32_t count = 0; // entries held, 0-7
   V8f block[NF];
   for (std::size_t r = 0; r < num_runs; ++r) {
     auto j = static_cast<std::ptrdiff_t>(runs[r][0]);
@@ -169,46 +183,55 @@ forEachBlock(const float* const (&fields)[NF],
         block[f] = load8(fields[f] + j);
       visit(block, index ? load8(index + j) : V8i{});
     }
-    // The run's last entries (fewer than eight) join the held ones as one vector store
-    // each: a loop of count-many copies here compiled to a memmove call per field and run.
-    if (const std::ptrdiff_t rest = end - j; rest > 0) {
-      for (std::size_t f = 0; f < NF; ++f) {
-        const V8f v = loadTail(fields[f] + j, rest, 0.0f);
-        std::memcpy(held[f] + count, &v, sizeof v);
-      }
-      const V8i v = index ? loadTail(index + j, rest, 0) : V8i{};
-      std::memcpy(held_index + count, &v, sizeof v);
-      count += rest;
+    const auto rest = static_cast<std::int32_t>(end - j);
+    if (rest <= 0)
+      continue;
+    // Lane l of the rotation holds the run's entry l - count (mod 8).
+    const V8i rotate = (lane - count) & 7;
+    const V8i fresh = lane >= count; // lanes the run's entries fill in the held block
+    const bool whole = j + kLanes <= entries;
+    for (std::size_t f = 0; f < NF; ++f) {
+      const V8f tail = whole ? load8(fields[f] + j) : loadTail(fields[f] + j, rest, 0.0f);
+      const V8f turned = __builtin_shuffle(tail, rotate);
+      block[f] = fresh ? turned : held[f];
+      held[f] = turned;
     }
+    V8i block_index{};
+    if (index) {
+      const V8i tail = whole ? load8(index + j) : loadTail(index + j, rest, 0);
+      const V8i turned = __builtin_shuffle(tail, rotate);
+      block_index = fresh ? turned : held_index;
+      held_index = turned;
+    }
+    count += rest;
     if (count >= kLanes) {
-      for (std::size_t f = 0; f < NF; ++f)
-        block[f] = load8(held[f]);
-      visit(block, load8(held_index));
+      visit(block, block_index); // eight held: the rotation's low lanes are the next ones
       count -= kLanes;
-      // All eight slots of the upper half move down (a fixed-length vector move), not just
-      // the count held there.
+    }
+    else {
       for (std::size_t f = 0; f < NF; ++f)
-        std::memcpy(held[f], held[f] + kLanes, kLanes * sizeof(float));
-      std::memcpy(held_index, held_index + kLanes, kLanes * sizeof(int));
+        held[f] = block[f];
+      held_index = block_index;
     }
   }
   if (count > 0) {
+    const V8i kept = lane < count;
     for (std::size_t f = 0; f < NF; ++f)
-      block[f] = loadTail(held[f], count, pads[f]);
-    visit(block, loadTail(held_index, count, index_pad));
+      block[f] = kept ? held[f] : splat(pads[f]);
+    visit(block, kept ? held_index : V8i{} + index_pad);
   }
 }
 
 template <bool L1>
 PCL_L1SKELETON_KERNEL_CLONES void
 attractionLoop(const float* px, const float* py, const float* pz, const float* pw,
-               const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], float k,
+               std::size_t size, const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], float k,
                float g2, float h2, float out[4])
 {
   AttractionLanes s;
   const float* const fields[4] = {px, py, pz, pw};
   const float pads[4] = {kFarAway, kFarAway, kFarAway, 0.0f};
-  forEachBlock(fields, pads, nullptr, 0, runs, num_runs, [&](const V8f (&v)[4], V8i) {
+  forEachBlock(fields, pads, nullptr, 0, size, runs, num_runs, [&](const V8f (&v)[4], V8i) {
     s.add<L1>(v[0], v[1], v[2], v[3], q, k, g2, h2);
   });
   out[0] = sumLanes(s.sx);
@@ -254,13 +277,13 @@ struct SampleLanes
 // xx xy xz yy yz zz, the repulsion offset and total; count: the entries within h.
 PCL_L1SKELETON_KERNEL_CLONES void
 sampleLoop(const float* px, const float* py, const float* pz, const int* idx,
-           const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], int skip,
+           std::size_t size, const UniformGrid::Run* runs, std::size_t num_runs, const float q[3], int skip,
            float k, float g2, float h2, float out[10], int* count)
 {
   SampleLanes s;
   const float* const fields[3] = {px, py, pz};
   const float pads[3] = {kFarAway, kFarAway, kFarAway};
-  forEachBlock(fields, pads, idx, skip, runs, num_runs, [&](const V8f (&v)[3], V8i index) {
+  forEachBlock(fields, pads, idx, skip, size, runs, num_runs, [&](const V8f (&v)[3], V8i index) {
     s.add(v[0], v[1], v[2], index, q, skip, k, g2, h2);
   });
   out[0] = sumLanes(s.cxx);
@@ -281,13 +304,14 @@ sampleLoop(const float* px, const float* py, const float* pz, const int* idx,
 
 // sum theta(|d|) over the entries within h (the query's own entry, d = 0, adds exactly 1).
 PCL_L1SKELETON_KERNEL_CLONES float
-thetaLoop(const float* px, const float* py, const float* pz, const UniformGrid::Run* runs,
+thetaLoop(const float* px, const float* py, const float* pz, std::size_t size,
+          const UniformGrid::Run* runs,
           std::size_t num_runs, const float q[3], float k, float h2)
 {
   V8f sum{};
   const float* const fields[3] = {px, py, pz};
   const float pads[3] = {kFarAway, kFarAway, kFarAway};
-  forEachBlock(fields, pads, nullptr, 0, runs, num_runs, [&](const V8f (&v)[3], V8i) {
+  forEachBlock(fields, pads, nullptr, 0, size, runs, num_runs, [&](const V8f (&v)[3], V8i) {
     const V8f dx = v[0] - q[0], dy = v[1] - q[1], dz = v[2] - q[2];
     const V8f d2 = dx * dx + dy * dy + dz * dz;
     const V8f t = negExp8(d2 * k);
@@ -326,7 +350,7 @@ attractionOverRuns(const PackedCloud& c, const std::vector<UniformGrid::Run>& ru
 {
   const Query q = makeQuery(c, x, h);
   float sums[4];
-  attractionLoop<L1>(c.x(), c.y(), c.z(), c.w(), runs.data(), runs.size(), q.q, q.k, q.g2, q.h2,
+  attractionLoop<L1>(c.x(), c.y(), c.z(), c.w(), c.size(), runs.data(), runs.size(), q.q, q.k, q.g2, q.h2,
                      sums);
   // Back to the cloud's own units (powers of two: exact): offsets scale with s, and the
   // L1 weight theta / r with 1 / s.
@@ -359,7 +383,7 @@ packedSampleSums(const PackedCloud& samples,
   const Query q = makeQuery(samples, x, h);
   float sums[10];
   int count = 0;
-  sampleLoop(samples.x(), samples.y(), samples.z(), samples.index(), runs.data(), runs.size(),
+  sampleLoop(samples.x(), samples.y(), samples.z(), samples.index(), samples.size(), runs.data(), runs.size(),
              q.q, skip, q.k, q.g2, q.h2, sums, &count);
   // Back to the cloud's own units (powers of two: exact): d d^T scales with s^2, and the
   // repulsion weight theta / r^2 with 1 / s^2.
@@ -380,7 +404,7 @@ packedThetaSum(const PackedCloud& cloud,
                double h)
 {
   const Query q = makeQuery(cloud, x, h);
-  return thetaLoop(cloud.x(), cloud.y(), cloud.z(), runs.data(), runs.size(), q.q, q.k, q.h2);
+  return thetaLoop(cloud.x(), cloud.y(), cloud.z(), cloud.size(), runs.data(), runs.size(), q.q, q.k, q.h2);
 }
 
 } // namespace l1skeleton
