@@ -124,6 +124,9 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
   else {
     const double spacing = (hi - lo).norm() / std::cbrt(static_cast<double>(points.size()));
     search = std::make_unique<l1skeleton::GridSearch>(points, 0.25 * spacing);
+    // Only the adapter maps the user's indices back; the grid's peak is a million points'
+    // worth of memory lower without the map.
+    std::vector<int>().swap(compact_of_input);
   }
 
   l1skeleton::StateCallback forward;
@@ -155,6 +158,12 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
     deinitCompute();
     return false;
   }
+
+  // The search and the double copy of the points serve the method only: released before
+  // the output is built, so that the output's per-point map does not add to their peak.
+  search.reset();
+  std::vector<int>().swap(compact_of_input);
+  l1skeleton::Points().swap(points);
 
   const auto& g = result.graph;
   // The output is float: a cloud that spans nearly float's whole range (coordinates near
