@@ -3,6 +3,7 @@
  */
 #include <pcl_l1skeleton/branches/branch_growth.h>
 #include <pcl_l1skeleton/common/sample_budget.h>
+#include <pcl_l1skeleton/common/sample_draw.h>
 #include <pcl_l1skeleton/common/sample_state.h>
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/density_weights.h>
@@ -24,8 +25,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <numeric>
-#include <random>
 #include <pcl/console/print.h>
 
 namespace pcl
@@ -158,23 +157,6 @@ nodeQueryCell(const std::vector<double>& radius, double h0)
   return cell;
 }
 } // namespace
-
-std::vector<int>
-drawSamples(std::size_t n, std::size_t m, std::uint64_t seed)
-{
-  m = std::min(m, n);
-  std::vector<int> pool(n);
-  std::iota(pool.begin(), pool.end(), 0);
-  std::mt19937_64 rng(seed);
-  // Partial Fisher-Yates; the modulo bias is below 2^-40 for any cloud that fits in memory.
-  for (std::size_t i = 0; i < m; ++i) {
-    const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
-    std::swap(pool[i], pool[j]);
-  }
-  pool.resize(m);
-  std::sort(pool.begin(), pool.end());
-  return pool;
-}
 
 bool
 skeletonize(const Points& q,

@@ -5,6 +5,7 @@
 
 #include <pcl_l1skeleton/common/neighbor_search.h>
 #include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/common/sample_draw.h> // drawSamples, declared here before
 #include <pcl_l1skeleton/curve_skeleton.h>
 #include <pcl_l1skeleton/parameters.h>
 
@@ -74,12 +75,6 @@ skeletonize(const Points& points,
             const StateCallback& observer,
             SkeletonizerResult& result,
             std::string& error);
-
-/** \brief Indices of m distinct points out of n, drawn with the given seed, sorted. The
- *  draw uses the raw output of std::mt19937_64 (whose sequence the C++ standard fixes), so
- *  it is the same with every compiler and standard library. */
-std::vector<int>
-drawSamples(std::size_t n, std::size_t m, std::uint64_t seed);
 
 } // namespace l1skeleton
 } // namespace pcl
