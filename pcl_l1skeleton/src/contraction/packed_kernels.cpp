@@ -35,6 +35,23 @@ constexpr std::ptrdiff_t kLanes = 8;
 #define PCL_L1SKELETON_KERNEL_CLONES
 #endif
 
+/** Lane l of the result is lane index[l] of v (index in 0-7): a permutation, so the values
+ *  are moved, never changed. GCC has a variable shuffle builtin; clang (the sanitizer and
+ *  fuzzing builds) has only constant shuffles, so there the lanes are picked one by one. */
+template <typename V>
+inline V
+permuteLanes(const V& v, const V8i& index)
+{
+#if defined(__clang__)
+  V r{};
+  for (int l = 0; l < 8; ++l)
+    r[l] = v[index[l] & 7];
+  return r;
+#else
+  return __builtin_shuffle(v, index);
+#endif
+}
+
 inline V8f
 splat(float x)
 {
@@ -192,14 +209,14 @@ forEachBlock(const float* const (&fields)[NF],
     const bool whole = j + kLanes <= entries;
     for (std::size_t f = 0; f < NF; ++f) {
       const V8f tail = whole ? load8(fields[f] + j) : loadTail(fields[f] + j, rest, 0.0f);
-      const V8f turned = __builtin_shuffle(tail, rotate);
+      const V8f turned = permuteLanes(tail, rotate);
       block[f] = fresh ? turned : held[f];
       held[f] = turned;
     }
     V8i block_index{};
     if (index) {
       const V8i tail = whole ? load8(index + j) : loadTail(index + j, rest, 0);
-      const V8i turned = __builtin_shuffle(tail, rotate);
+      const V8i turned = permuteLanes(tail, rotate);
       block_index = fresh ? turned : held_index;
       held_index = turned;
     }
