@@ -279,15 +279,15 @@ skeletonize(const Points& q,
   // Connectivity from the data: nodes whose surface points touch are candidates, next to
   // the chains, bridges and joints of the contraction; a spanning forest of them plus the
   // edges that close real holes is the skeleton's topology.
-  std::vector<int> node_of_point =
-      assignPointsToNodes(q, g.nodes, outlierLimits(scales.radius, h0),
-                          nodeQueryCell(scales.radius, h0), p.threads);
   std::vector<Edge> candidates = g.edges;
-  for (const auto& c : surfaceContacts(q, node_of_point, p.density_radius_ratio * h0, p.threads))
-    if (c.count >= kMinContacts)
-      candidates.push_back(c.nodes);
-  // Its nodes are about to change: the final map is computed afresh at the end.
-  std::vector<int>().swap(node_of_point);
+  { // the map serves the contacts only (its nodes are about to change): freed after them
+    const std::vector<int> node_of_point =
+        assignPointsToNodes(q, g.nodes, outlierLimits(scales.radius, h0),
+                            nodeQueryCell(scales.radius, h0), p.threads);
+    for (const auto& c : surfaceContacts(q, node_of_point, p.density_radius_ratio * h0, p.threads))
+      if (c.count >= kMinContacts)
+        candidates.push_back(c.nodes);
+  }
   // A hole smaller than the neighbourhood it formed in cannot be told from the gap that
   // tracing leaves around a junction: the scale of a node is max(radius, h/2).
   std::vector<double> hole_scale(g.nodes.size());
