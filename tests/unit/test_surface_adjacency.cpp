@@ -46,14 +46,10 @@ TEST(SurfaceAdjacency, PointsGoToTheirNearestNodeWithinItsLimit)
   }
 }
 
-TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
+// Brute-force contacts: every pair of points closer than eps, of two different nodes.
+std::map<Edge, int>
+bruteForceContacts(const Points& points, const std::vector<int>& node_of, double eps)
 {
-  // More points than one block of the scan, so that counts are summed across blocks.
-  const Points points = unit::boxCloud(9000, -1.0, 1.0, 4);
-  const Points nodes = unit::boxCloud(25, -1.0, 1.0, 5);
-  const std::vector<double> limit(nodes.size(), 0.6);
-  const auto node_of = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.2, 1);
-  const double eps = 0.06;
   std::map<Edge, int> want;
   for (std::size_t i = 0; i < points.size(); ++i)
     for (std::size_t j = i + 1; j < points.size(); ++j) {
@@ -61,7 +57,13 @@ TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
       if (a >= 0 && b >= 0 && a != b && (points[i] - points[j]).norm() <= eps)
         ++want[{std::min(a, b), std::max(a, b)}];
     }
-  ASSERT_GT(want.size(), 20u);
+  return want;
+}
+
+void
+expectContacts(const Points& points, const std::vector<int>& node_of, double eps,
+               const std::map<Edge, int>& want)
+{
   for (const int threads : {1, 2, 4}) {
     const auto got = pcl::l1skeleton::surfaceContacts(points, node_of, eps, threads);
     ASSERT_EQ(got.size(), want.size()) << threads;
@@ -72,6 +74,40 @@ TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
       ++w;
     }
   }
+}
+
+TEST(SurfaceAdjacency, ContactsCountThePointPairsOfTwoNodes)
+{
+  // More points than one block of the scan, so that counts are summed across blocks.
+  const Points points = unit::boxCloud(9000, -1.0, 1.0, 4);
+  const Points nodes = unit::boxCloud(25, -1.0, 1.0, 5);
+  const std::vector<double> limit(nodes.size(), 0.6);
+  const auto node_of = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.2, 1);
+  const double eps = 0.06;
+  const auto want = bruteForceContacts(points, node_of, eps);
+  ASSERT_GT(want.size(), 20u);
+  expectContacts(points, node_of, eps, want);
+}
+
+TEST(SurfaceAdjacency, ContactsOfNodesFarCloserThanEps)
+{
+  // A thin wire whose nodes stand 0.005 apart while points touch within 0.1: every point
+  // touches points of about forty other nodes, and a node's points span several blocks.
+  unit::Random rng(8);
+  Points points;
+  for (int i = 0; i < 9000; ++i)
+    points.emplace_back(rng.uniform(0.0, 2.0), 0.01 * rng.normal(), 0.01 * rng.normal());
+  Points nodes;
+  for (int v = 0; v < 400; ++v)
+    nodes.emplace_back(0.005 * v, 0.0, 0.0);
+  const std::vector<double> limit(nodes.size(), 0.1);
+  auto node_of = pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.05, 1);
+  for (std::size_t j = 0; j < node_of.size(); j += 97)
+    node_of[j] = -1; // points no node takes are in no contact
+  const double eps = 0.1;
+  const auto want = bruteForceContacts(points, node_of, eps);
+  ASSERT_GT(want.size(), 400u * 15u); // each pair once: twenty per node
+  expectContacts(points, node_of, eps, want);
 }
 
 } // namespace

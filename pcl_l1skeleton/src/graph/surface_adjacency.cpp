@@ -53,20 +53,20 @@ constexpr std::ptrdiff_t kContactBlock = 4096;
 // little more than the ball itself.
 constexpr double kContactCellRatio = 0.5;
 
-// Sorted (pair, count) of a list of node pairs.
-std::vector<NodeContact>
-countPairs(std::vector<Edge>& pairs)
+// The contacts of a list with repeated pairs, each pair once with its counts summed, sorted.
+void
+sumByPair(std::vector<NodeContact>& contacts)
 {
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<NodeContact> counted;
-  for (std::size_t i = 0; i < pairs.size();) {
-    std::size_t k = i;
-    while (k < pairs.size() && pairs[k] == pairs[i])
-      ++k;
-    counted.push_back({pairs[i], static_cast<int>(k - i)});
-    i = k;
+  std::sort(contacts.begin(), contacts.end(),
+            [](const NodeContact& x, const NodeContact& y) { return x.nodes < y.nodes; });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (kept > 0 && contacts[kept - 1].nodes == contacts[i].nodes)
+      contacts[kept - 1].count += contacts[i].count;
+    else
+      contacts[kept++] = contacts[i];
   }
-  return counted;
+  contacts.resize(kept);
 }
 } // namespace
 
@@ -88,52 +88,63 @@ surfaceContacts(const Points& points, const std::vector<int>& node_of_point, dou
   const double eps2 = eps * eps;
   const auto n = static_cast<std::ptrdiff_t>(order.size());
   const std::ptrdiff_t blocks = (n + kContactBlock - 1) / kContactBlock;
+  int node_count = 0;
+  for (const int v : node_in_order)
+    node_count = std::max(node_count, v + 1);
   std::vector<std::vector<NodeContact>> per_block(static_cast<std::size_t>(blocks));
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads) if (blocks > 1)
   {
     std::vector<UniformGrid::Run> runs;
-    std::vector<Edge> pairs;
+    // A block's points are taken node by node, and each node's touching point pairs are
+    // counted per other node in a dense array: where nodes stand much closer together than
+    // eps (a thin wire, whose samples all become branch points at once), a point touches
+    // thousands of points of hundreds of nodes, and a list of every touching pair, sorted,
+    // cost many times the search itself.
+    std::vector<std::pair<int, std::ptrdiff_t>> by_node; // (node, position in grid order)
+    std::vector<int> count(static_cast<std::size_t>(node_count), 0);
+    std::vector<int> touched;
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t blk = 0; blk < blocks; ++blk) {
-      pairs.clear();
+      by_node.clear();
       const std::ptrdiff_t end = std::min(n, (blk + 1) * kContactBlock);
-      for (std::ptrdiff_t s = blk * kContactBlock; s < end; ++s) {
-        const int a = node_in_order[static_cast<std::size_t>(s)];
-        if (a < 0)
-          continue;
-        const int j = order[static_cast<std::size_t>(s)];
-        const Eigen::Vector3d& p = points[static_cast<std::size_t>(j)];
-        grid.radiusRuns(p, eps, runs);
-        for (const auto& run : runs)
-          for (std::uint32_t t = run[0]; t < run[1]; ++t) {
-            const int b = node_in_order[t];
-            if (b == a || b < 0)
-              continue;
-            const int k = order[t];
-            if (k <= j) // each point pair once
-              continue;
-            if ((points[static_cast<std::size_t>(k)] - p).squaredNorm() <= eps2)
-              pairs.push_back({std::min(a, b), std::max(a, b)});
-          }
+      for (std::ptrdiff_t s = blk * kContactBlock; s < end; ++s)
+        if (node_in_order[static_cast<std::size_t>(s)] >= 0)
+          by_node.emplace_back(node_in_order[static_cast<std::size_t>(s)], s);
+      std::sort(by_node.begin(), by_node.end());
+      std::vector<NodeContact>& contacts = per_block[static_cast<std::size_t>(blk)];
+      for (std::size_t g = 0; g < by_node.size();) {
+        const int a = by_node[g].first;
+        for (; g < by_node.size() && by_node[g].first == a; ++g) {
+          const std::ptrdiff_t s = by_node[g].second;
+          const Eigen::Vector3d& p = points[static_cast<std::size_t>(order[static_cast<std::size_t>(s)])];
+          grid.radiusRuns(p, eps, runs);
+          for (const auto& run : runs)
+            for (std::uint32_t t = run[0]; t < run[1]; ++t) {
+              const int b = node_in_order[t];
+              // Each point pair once: the later of the two in grid order counts it.
+              if (b == a || b < 0 || static_cast<std::ptrdiff_t>(t) <= s)
+                continue;
+              if ((points[static_cast<std::size_t>(order[t])] - p).squaredNorm() <= eps2 &&
+                  count[static_cast<std::size_t>(b)]++ == 0)
+                touched.push_back(b);
+            }
+        }
+        for (const int b : touched) {
+          contacts.push_back({{std::min(a, b), std::max(a, b)}, count[static_cast<std::size_t>(b)]});
+          count[static_cast<std::size_t>(b)] = 0;
+        }
+        touched.clear();
       }
-      per_block[static_cast<std::size_t>(blk)] = countPairs(pairs);
+      sumByPair(contacts);
     }
   }
   // Sum the counts of each pair over the blocks (serially: the same whatever the threads).
-  std::vector<NodeContact> all;
-  for (const auto& c : per_block)
-    all.insert(all.end(), c.begin(), c.end());
-  std::sort(all.begin(), all.end(),
-            [](const NodeContact& x, const NodeContact& y) { return x.nodes < y.nodes; });
   std::vector<NodeContact> contacts;
-  for (const auto& c : all) {
-    if (!contacts.empty() && contacts.back().nodes == c.nodes)
-      contacts.back().count += c.count;
-    else
-      contacts.push_back(c);
-  }
+  for (const auto& c : per_block)
+    contacts.insert(contacts.end(), c.begin(), c.end());
+  sumByPair(contacts);
   return contacts;
 }
 
