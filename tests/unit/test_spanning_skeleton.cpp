@@ -5,7 +5,9 @@
  * predicate: a hole edge is closed when its cycle is long (against the nodes' scale and
  * against the edge) and it stays inside the shape, or when it continues a free end across
  * a gap in the data; a contact between the sides of two branches across empty space, and
- * a chord across a knot, are not closed.
+ * a chord across a knot, are not closed. And on random graphs, the whole result against a
+ * plain reference of the rule: Kruskal's forest, then each left-out candidate, shortest
+ * first, searched with an unbounded Dijkstra.
  */
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
@@ -14,7 +16,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
 #include <vector>
 
 namespace
@@ -44,6 +51,75 @@ loopsOf(const Points& nodes, const std::vector<Edge>& edges)
   g.nodes = nodes;
   g.edges = edges;
   return independentLoops(g);
+}
+
+// The rule of spanningSkeleton (without the inside test) in its plainest form.
+double
+shortestPath(const Points& nodes, const std::vector<std::vector<int>>& adj, int a, int b)
+{
+  std::vector<double> dist(nodes.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  dist[static_cast<std::size_t>(a)] = 0.0;
+  queue.emplace(0.0, a);
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[static_cast<std::size_t>(v)])
+      continue;
+    for (const int w : adj[static_cast<std::size_t>(v)]) {
+      const double nd = d + (nodes[static_cast<std::size_t>(v)] - nodes[static_cast<std::size_t>(w)]).norm();
+      if (nd < dist[static_cast<std::size_t>(w)]) {
+        dist[static_cast<std::size_t>(w)] = nd;
+        queue.emplace(nd, w);
+      }
+    }
+  }
+  return dist[static_cast<std::size_t>(b)];
+}
+
+std::vector<Edge>
+referenceSkeleton(const Points& nodes,
+                  std::vector<Edge> candidates,
+                  const std::vector<double>& scale,
+                  double loop_factor)
+{
+  const auto length = [&](const Edge& e) {
+    return (nodes[static_cast<std::size_t>(e[0])] - nodes[static_cast<std::size_t>(e[1])]).norm();
+  };
+  std::sort(candidates.begin(), candidates.end(),
+            [&](const Edge& x, const Edge& y) { return length(x) < length(y); });
+  std::vector<int> parent(nodes.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<Edge> chosen, rest;
+  for (const Edge& e : candidates) {
+    const int ra = pcl::l1skeleton::unionFindRoot(parent, e[0]);
+    const int rb = pcl::l1skeleton::unionFindRoot(parent, e[1]);
+    if (ra == rb) {
+      rest.push_back(e);
+      continue;
+    }
+    parent[static_cast<std::size_t>(ra)] = rb;
+    chosen.push_back(e);
+  }
+  std::vector<std::vector<int>> adj(nodes.size());
+  for (const Edge& e : chosen) {
+    adj[static_cast<std::size_t>(e[0])].push_back(e[1]);
+    adj[static_cast<std::size_t>(e[1])].push_back(e[0]);
+  }
+  for (const Edge& e : rest) {
+    const double bound =
+        std::max(loop_factor * std::max(scale[static_cast<std::size_t>(e[0])],
+                                        scale[static_cast<std::size_t>(e[1])]),
+                 4.0 * length(e));
+    if (shortestPath(nodes, adj, e[0], e[1]) <= bound)
+      continue;
+    chosen.push_back(e);
+    adj[static_cast<std::size_t>(e[0])].push_back(e[1]);
+    adj[static_cast<std::size_t>(e[1])].push_back(e[0]);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
 }
 
 const auto kNeverInside = [](int, int) { return false; };
@@ -159,6 +235,40 @@ TEST(SpanningSkeleton, AShortCycleIsNoHoleEvenInside)
   const auto edges =
       spanningSkeleton(ring.nodes, ring.candidates, scale, kLoopFactor, kAlwaysInside);
   EXPECT_EQ(loopsOf(ring.nodes, edges), 0);
+}
+
+TEST(SpanningSkeleton, RandomGraphsMatchThePlainRule)
+{
+  // Noisy rings and figure-eights of nodes, far denser than their candidate radius (as on a
+  // thin wire, where nearly every candidate has a short way round), with random scales:
+  // some gaps are holes and some are not, and the result is the reference's edge for edge.
+  unit::Random rng(5);
+  int holes = 0;
+  for (int round = 0; round < 10; ++round) {
+    SCOPED_TRACE(round);
+    Points nodes;
+    const int count = 150 + 25 * round;
+    const int lobes = 1 + round % 2;
+    for (int i = 0; i < count; ++i) {
+      const double t = 2.0 * kPi * (i + 0.3 * rng.uniform()) / count;
+      const double x = lobes == 1 ? std::cos(t) : std::sin(t);
+      const double y = lobes == 1 ? std::sin(t) : std::sin(t) * std::cos(t);
+      nodes.emplace_back(x + 0.01 * rng.normal(), y + 0.01 * rng.normal(), 0.01 * rng.normal());
+    }
+    std::vector<double> scale(nodes.size());
+    for (auto& sc : scale)
+      sc = rng.uniform(0.02, 1.2);
+    const double radius = rng.uniform(0.05, 0.25);
+    std::vector<Edge> candidates;
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b)
+        if ((nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm() <= radius)
+          candidates.push_back({a, b});
+    const auto want = referenceSkeleton(nodes, candidates, scale, kLoopFactor);
+    EXPECT_EQ(spanningSkeleton(nodes, candidates, scale, kLoopFactor), want);
+    holes += loopsOf(nodes, want);
+  }
+  EXPECT_GT(holes, 3); // the rule closed holes as well as leaving chords out
 }
 
 } // namespace

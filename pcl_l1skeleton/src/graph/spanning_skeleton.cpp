@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/graph/facing_ends.h>
+#include <pcl_l1skeleton/graph/forest_paths.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
@@ -23,6 +24,15 @@ namespace
 // as the edge: the gap that tracing leaves in a ring or a cell is a small part of it, whereas
 // a chord across the knot of branches at a junction is a third of its triangle or more.
 constexpr double kHolePathToEdgeRatio = 4.0;
+
+// The length a path between a and b must pass for a new edge a-b to close a hole.
+double
+holeBound(const Points& nodes, int a, int b, double scale_a, double scale_b, double loop_factor)
+{
+  const double edge =
+      (nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm();
+  return std::max(loop_factor * std::max(scale_a, scale_b), kHolePathToEdgeRatio * edge);
+}
 } // namespace
 
 bool
@@ -34,9 +44,7 @@ closesHole(const Points& nodes,
            double scale_b,
            double loop_factor)
 {
-  const double edge =
-      (nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm();
-  const double bound = std::max(loop_factor * std::max(scale_a, scale_b), kHolePathToEdgeRatio * edge);
+  const double bound = holeBound(nodes, a, b, scale_a, scale_b, loop_factor);
   return boundedPathLength(nodes, adj, a, b, bound, false) > bound;
 }
 
@@ -116,9 +124,12 @@ spanningSkeleton(const Points& nodes,
     if (in_tree[k])
       chosen.edges.push_back(all.edges[k]);
   auto adj = adjacency(chosen);
+  const ForestPaths forest(nodes, adj);
 
   // Holes: the left-out candidates, shortest first, each kept only when the forest (with
   // the holes closed so far) has no path between its ends shorter than the hole bound.
+  // Closed holes only add ways round, so a forest path within the bound (with its rounding)
+  // settles it without a search.
   std::vector<std::size_t> rest;
   for (std::size_t k = 0; k < all.edges.size(); ++k)
     if (!in_tree[k])
@@ -128,6 +139,9 @@ spanningSkeleton(const Points& nodes,
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+    if (forest.length(e[0], e[1]) + forest.errorBound(e[0], e[1]) <=
+        holeBound(nodes, e[0], e[1], scale[a], scale[b], loop_factor))
+      continue;
     if (!closesHole(nodes, adj, e[0], e[1], scale[a], scale[b], loop_factor))
       continue;
     if (segment_inside && !segment_inside(e[0], e[1]) &&
