@@ -25,9 +25,24 @@
 
 namespace robust
 {
-/** \brief A run that takes longer than this has hung: the guard is generous on purpose
- *  (sanitizer builds are ten times slower); speed is measured elsewhere. */
+// Whether this is the AddressSanitizer build (GCC defines the macro, clang has the feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define ROBUST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROBUST_UNDER_ASAN 1
+#endif
+#endif
+
+/** \brief A run that takes longer than this has hung: the guard is generous on purpose;
+ *  speed is measured elsewhere. Sanitizer builds run ten to fifteen times slower
+ *  (AlmostAllOutliers: 3 s here, 38 s there), on CI machines shared with other jobs, so
+ *  their guard is five times longer: a hang still fails it, long before CTest's timeout. */
+#ifdef ROBUST_UNDER_ASAN
+constexpr double kHangGuardSeconds = 300.0;
+#else
 constexpr double kHangGuardSeconds = 60.0;
+#endif
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
