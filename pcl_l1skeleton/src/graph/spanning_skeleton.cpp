@@ -6,11 +6,9 @@
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
-
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <queue>
 #include <unordered_map>
 
@@ -103,20 +101,32 @@ spanningSkeleton(const Points& nodes,
     return (nodes[static_cast<std::size_t>(e[0])] - nodes[static_cast<std::size_t>(e[1])]).norm();
   };
 
-  using G = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                  boost::property<boost::edge_weight_t, double, boost::property<boost::edge_index_t, std::size_t>>>;
-  G g(nodes.size());
-  for (std::size_t k = 0; k < all.edges.size(); ++k) {
-    const auto& e = all.edges[k];
-    boost::add_edge(static_cast<std::size_t>(e[0]), static_cast<std::size_t>(e[1]),
-                    G::edge_property_type(length(e), k), g);
-  }
-  std::vector<boost::graph_traits<G>::edge_descriptor> tree;
-  boost::kruskal_minimum_spanning_tree(g, std::back_inserter(tree));
+  // Kruskal's minimum spanning forest: the candidates by length, ties in their (sorted)
+  // order, each kept when it joins two trees. Two arrays per candidate, where a Boost
+  // graph held about a hundred bytes per edge: a thin wire of 1M points has 15M candidates.
+  std::vector<double> lengths(all.edges.size());
+  for (std::size_t k = 0; k < all.edges.size(); ++k)
+    lengths[k] = length(all.edges[k]);
+  std::vector<std::size_t> by_length(all.edges.size());
+  std::iota(by_length.begin(), by_length.end(), std::size_t{0});
+  std::stable_sort(by_length.begin(), by_length.end(),
+                   [&](std::size_t x, std::size_t y) { return lengths[x] < lengths[y]; });
+  std::vector<double>().swap(lengths);
+  std::vector<int> tree_of(nodes.size());
+  std::iota(tree_of.begin(), tree_of.end(), 0);
   std::vector<char> in_tree(all.edges.size(), 0);
-  const auto index = boost::get(boost::edge_index, g);
-  for (const auto& e : tree)
-    in_tree[boost::get(index, e)] = 1;
+  std::vector<std::size_t> rest; // the left-out candidates, shortest first
+  for (const std::size_t k : by_length) {
+    const int ra = unionFindRoot(tree_of, all.edges[k][0]);
+    const int rb = unionFindRoot(tree_of, all.edges[k][1]);
+    if (ra == rb) {
+      rest.push_back(k);
+      continue;
+    }
+    tree_of[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    in_tree[k] = 1;
+  }
+  std::vector<std::size_t>().swap(by_length);
 
   Graph chosen;
   chosen.nodes = nodes;
@@ -130,12 +140,6 @@ spanningSkeleton(const Points& nodes,
   // the holes closed so far) has no path between its ends shorter than the hole bound.
   // Closed holes only add ways round, so a forest path within the bound (with its rounding)
   // settles it without a search.
-  std::vector<std::size_t> rest;
-  for (std::size_t k = 0; k < all.edges.size(); ++k)
-    if (!in_tree[k])
-      rest.push_back(k);
-  std::stable_sort(rest.begin(), rest.end(),
-                   [&](std::size_t a, std::size_t b) { return length(all.edges[a]) < length(all.edges[b]); });
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);

@@ -13,13 +13,13 @@ namespace pcl
 namespace l1skeleton
 {
 /** \brief The skeleton's edges from candidate connections between nodes: a minimum spanning
- *  forest (Boost.Graph's Kruskal, edge length as weight) gives the branches and junctions
- *  without knots; then a candidate left out is put back when it closes a cycle longer than
- *  loop_factor times the scale of its nodes, and more than 4 times the edge itself — a hole
- *  of the shape (the torus, the cells of a ladder), which tracing leaves open by a short
- *  gap, rather than a knot of edges around a junction, which a long chord closes (a third
- *  or more of its cycle). Candidates are tried shortest first, so each hole is closed
- *  once, by its shortest edge.
+ *  forest (Kruskal's, edge length as weight, ties in the order of the normalised
+ *  candidates) gives the branches and junctions without knots; then a candidate left out
+ *  is put back when it closes a cycle longer than loop_factor times the scale of its nodes,
+ *  and more than 4 times the edge itself — a hole of the shape (the torus, the cells of a
+ *  ladder), which tracing leaves open by a short gap, rather than a knot of edges around a
+ *  junction, which a long chord closes (a third or more of its cycle). Candidates are tried
+ *  shortest first, so each hole is closed once, by its shortest edge.
  *
  *  An edge that closes a hole must also stay inside the shape (segment_inside), unless it
  *  continues a free end of the forest (continuesFreeEnd over the end's scale): a ring
