@@ -10,6 +10,9 @@
 
 #include <pcl/console/print.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 
 using robust::Cloud;
@@ -138,6 +141,38 @@ TEST_F(DegenerateClouds, PointsOnALine)
     const Eigen::Vector3d u = Eigen::Vector3d(2.0, -1.0, 0.0).normalized();
     EXPECT_LT((d - d.dot(u) * u).norm(), 1e-4) << p;
   }
+}
+
+TEST_F(DegenerateClouds, AThinWireIsOnePathAlongItsAxis)
+{
+  // A tube 1000 times longer than thick: the automatic h0 (from the bounding box) is 35 tube
+  // radii, so every sample is a branch point at once, the nodes stand far closer together
+  // than the contact distance, and each node touches hundreds of others: nearly every
+  // candidate edge has a short way round. The result must still be one path on the axis
+  // (the run took 7.4 s before contacts were counted per node and short spanning-forest
+  // paths spared the hole searches, 1.6 s after; time is measured, not tested, here).
+  Cloud::Ptr wire(new Cloud);
+  std::uint64_t state = 12345;
+  const auto uniform = [&state]() { // a fixed LCG: the same cloud on every platform
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  const double radius = 0.01;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = 10.0 * uniform(), a = 6.283185307179586 * uniform();
+    wire->push_back(pcl::PointXYZ(static_cast<float>(t), static_cast<float>(radius * std::cos(a)),
+                                  static_cast<float>(radius * std::sin(a))));
+  }
+  const auto run = runChecked(wire);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.skeleton.num_branches, 1);
+  double lo = 10.0, hi = 0.0;
+  for (const auto& p : run.skeleton.nodes) {
+    EXPECT_LT(std::hypot(p.y, p.z), radius) << p;
+    lo = std::min(lo, static_cast<double>(p.x));
+    hi = std::max(hi, static_cast<double>(p.x));
+  }
+  EXPECT_GT(hi - lo, 9.0); // along the whole wire
 }
 
 TEST_F(DegenerateClouds, PointsOnAPlane)
