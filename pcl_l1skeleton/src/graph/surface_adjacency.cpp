@@ -123,7 +123,7 @@ surfaceContacts(const Points& points, const std::vector<int>& node_of_point, dou
           for (const auto& run : runs)
             for (std::uint32_t t = run[0]; t < run[1]; ++t) {
               const int b = node_in_order[t];
-              // Each point pair once: the later of the two in grid order counts it.
+              // Each point pair once: the earlier of the two in grid order counts it.
               if (b == a || b < 0 || static_cast<std::ptrdiff_t>(t) <= s)
                 continue;
               if ((points[static_cast<std::size_t>(order[t])] - p).squaredNorm() <= eps2 &&
