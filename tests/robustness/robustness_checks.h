@@ -25,24 +25,25 @@
 
 namespace robust
 {
-// Whether this is the AddressSanitizer build (GCC defines the macro, clang has the feature).
+/** \brief Whether this is the AddressSanitizer build (GCC defines a macro, clang has a
+ *  feature test): runs there are ten to fifteen times slower, and RSS is not the heap. */
 #if defined(__SANITIZE_ADDRESS__)
-#define ROBUST_UNDER_ASAN 1
+constexpr bool kUnderAddressSanitizer = true;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-#define ROBUST_UNDER_ASAN 1
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
 #endif
+#else
+constexpr bool kUnderAddressSanitizer = false;
 #endif
 
 /** \brief A run that takes longer than this has hung: the guard is generous on purpose;
  *  speed is measured elsewhere. Sanitizer builds run ten to fifteen times slower
  *  (AlmostAllOutliers: 3 s here, 38 s there), on CI machines shared with other jobs, so
  *  their guard is five times longer: a hang still fails it, long before CTest's timeout. */
-#ifdef ROBUST_UNDER_ASAN
-constexpr double kHangGuardSeconds = 300.0;
-#else
-constexpr double kHangGuardSeconds = 60.0;
-#endif
+constexpr double kHangGuardSeconds = kUnderAddressSanitizer ? 300.0 : 60.0;
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 

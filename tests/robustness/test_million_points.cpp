@@ -2,8 +2,8 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 // One million points (CTest label "large"). With the default parameters a million-point
-// cloud takes minutes and gigabytes today (docs/robustness.md), so these tests bound the
-// work with the parameters a user has for it: a fixed number of samples, few stages and
+// cloud takes 40 s or more on two cores (docs/benchmark.md), so these tests bound the work
+// with the parameters a user has for it: a fixed number of samples, few stages and
 // iterations, and a small density radius h_d, which is also the contact distance of the
 // graph assembly (the number of input neighbours of every input point grows with it).
 // They check that the whole pipeline then stays correct, bounded in time, and linear in
@@ -22,17 +22,7 @@ using robust::Cloud;
 
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
+using robust::kUnderAddressSanitizer;
 
 constexpr double kLength = 4.0;
 constexpr double kRadius = 0.1;
@@ -40,7 +30,7 @@ constexpr std::size_t kMillion = 1000000;
 /** \brief Wall time allowed for one compute() on a million points with the bounded
  *  parameters: about four times what a release build takes on two cores, so only a
  *  regression (or a hang) fails it; an instrumented build is several times slower. */
-constexpr double kSecondsAllowed = kAddressSanitizer ? 900.0 : 240.0;
+constexpr double kSecondsAllowed = kUnderAddressSanitizer ? 900.0 : 240.0;
 /** \brief Bytes a run may allocate per input point on top of its input cloud with the
  *  bounded parameters: its double-precision copy (24 bytes), the grid search, the density
  *  weights, the per-point node map and the contact lists, with room for growth. */
@@ -120,7 +110,7 @@ protected:
 // OpenMP thread pool (the test below starts one) when the tests run in one process.
 TEST_F(MillionPoints, PeakMemoryIsLinearInTheInputSize)
 {
-  if (kAddressSanitizer)
+  if (kUnderAddressSanitizer)
     GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine of freed blocks make "
                     "the resident set size meaningless as a measure of the library's memory";
   // Linear: four times the points may cost at most 4 x 1.25 times the memory. Fixed costs
