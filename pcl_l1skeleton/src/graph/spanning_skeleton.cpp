@@ -114,7 +114,8 @@ spanningSkeleton(const Points& nodes,
   std::vector<double>().swap(lengths);
   std::vector<int> tree_of(nodes.size());
   std::iota(tree_of.begin(), tree_of.end(), 0);
-  std::vector<char> in_tree(all.edges.size(), 0);
+  Graph chosen;
+  chosen.nodes = nodes;
   std::vector<std::size_t> rest; // the left-out candidates, shortest first
   for (const std::size_t k : by_length) {
     const int ra = unionFindRoot(tree_of, all.edges[k][0]);
@@ -124,16 +125,10 @@ spanningSkeleton(const Points& nodes,
       continue;
     }
     tree_of[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
-    in_tree[k] = 1;
+    chosen.edges.push_back(all.edges[k]);
   }
   std::vector<std::size_t>().swap(by_length);
-
-  Graph chosen;
-  chosen.nodes = nodes;
-  for (std::size_t k = 0; k < all.edges.size(); ++k)
-    if (in_tree[k])
-      chosen.edges.push_back(all.edges[k]);
-  auto adj = adjacency(chosen);
+  auto adj = adjacency(chosen); // sorted lists: the searches do not see the forest's order
   const ForestPaths forest(nodes, adj);
 
   // Holes: the left-out candidates, shortest first, each kept only when the forest (with
@@ -143,11 +138,10 @@ spanningSkeleton(const Points& nodes,
   for (const std::size_t k : rest) {
     const auto& e = all.edges[k];
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
-    if (forest.length(e[0], e[1]) + forest.errorBound(e[0], e[1]) <=
-        holeBound(nodes, e[0], e[1], scale[a], scale[b], loop_factor))
-      continue;
-    if (!closesHole(nodes, adj, e[0], e[1], scale[a], scale[b], loop_factor))
-      continue;
+    const double bound = holeBound(nodes, e[0], e[1], scale[a], scale[b], loop_factor);
+    if (forest.length(e[0], e[1]) + forest.errorBound(e[0], e[1]) <= bound ||
+        boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
+      continue; // not a hole (closesHole, with the forest's shortcut first)
     if (segment_inside && !segment_inside(e[0], e[1]) &&
         !continuesFreeEnd(chosen, adj, e[0], nodes[b], scale[a]) &&
         !continuesFreeEnd(chosen, adj, e[1], nodes[a], scale[b]))
