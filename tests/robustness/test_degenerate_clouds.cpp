@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 
 using robust::Cloud;
@@ -151,18 +150,8 @@ TEST_F(DegenerateClouds, AThinWireIsOnePathAlongItsAxis)
   // candidate edge has a short way round. The result must still be one path on the axis
   // (the run took 7.4 s before contacts were counted per node and short spanning-forest
   // paths spared the hole searches, 1.6 s after; time is measured, not tested, here).
-  Cloud::Ptr wire(new Cloud);
-  std::uint64_t state = 12345;
-  const auto uniform = [&state]() { // a fixed LCG: the same cloud on every platform
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
   const double radius = 0.01;
-  for (int i = 0; i < 20000; ++i) {
-    const double t = 10.0 * uniform(), a = 6.283185307179586 * uniform();
-    wire->push_back(pcl::PointXYZ(static_cast<float>(t), static_cast<float>(radius * std::cos(a)),
-                                  static_cast<float>(radius * std::sin(a))));
-  }
+  const Cloud::Ptr wire = robust::toCloud(robust::scanOf(robust::straightTube(10.0, radius), 20000));
   const auto run = runChecked(wire);
   ASSERT_TRUE(run.ok);
   EXPECT_EQ(run.skeleton.num_branches, 1);
