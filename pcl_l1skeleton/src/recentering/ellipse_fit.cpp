@@ -150,24 +150,44 @@ circleCost(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& ce
   return cost;
 }
 
-/** The ellipse point c + R(angle) [a cos phi, b sin phi]. */
-Eigen::Vector2d
-ellipsePoint(const Ellipse2D& e, double phi)
+/** cos and sin of every phase: the fit reads them in its cost, its step and its step size,
+ *  and the sines and cosines of the phases were most of its time on real scans (a third of
+ *  a plant scan's run), so each is computed once per phase value and handed along. */
+struct PhaseTrig
+{
+  std::vector<double> cos, sin;
+
+  void
+  assign(const std::vector<double>& phases)
+  {
+    cos.resize(phases.size());
+    sin.resize(phases.size());
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+      cos[i] = std::cos(phases[i]);
+      sin[i] = std::sin(phases[i]);
+    }
+  }
+
+  void
+  swap(PhaseTrig& other)
+  {
+    cos.swap(other.cos);
+    sin.swap(other.sin);
+  }
+};
+
+/** Sum of squared parametric ellipse residuals |p_i - e(phi_i)|^2, e(phi) = c + R(angle)
+ *  [a cos phi, b sin phi], from the phases' cos and sin. */
+double
+ellipseCost(const std::vector<Eigen::Vector2d>& points, const Ellipse2D& e, const PhaseTrig& trig)
 {
   const double ca = std::cos(e.angle), sa = std::sin(e.angle);
-  const double x = e.a * std::cos(phi), y = e.b * std::sin(phi);
-  return e.center + Eigen::Vector2d(ca * x - sa * y, sa * x + ca * y);
-}
-
-/** Sum of squared parametric ellipse residuals |p_i - e(phi_i)|^2. */
-double
-ellipseCost(const std::vector<Eigen::Vector2d>& points,
-            const Ellipse2D& e,
-            const std::vector<double>& phases)
-{
   double cost = 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    cost += (points[i] - ellipsePoint(e, phases[i])).squaredNorm();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double x = e.a * trig.cos[i], y = e.b * trig.sin[i];
+    const Eigen::Vector2d model = e.center + Eigen::Vector2d(ca * x - sa * y, sa * x + ca * y);
+    cost += (points[i] - model).squaredNorm();
+  }
   return cost;
 }
 
@@ -175,24 +195,29 @@ ellipseCost(const std::vector<Eigen::Vector2d>& points,
  *  steps on |p - e(phi)|^2 from the given phase. The linearised step already moves the
  *  phases to first order; finishing the projection removes the curvature error that would
  *  otherwise force tiny steps along the curved valley of the joint problem (the iteration
- *  then follows the geometric distance of the ellipse alone, as in variable projection). */
+ *  then follows the geometric distance of the ellipse alone, as in variable projection).
+ *  trig receives the cos and sin of the final phases: those of the accepted trial, kept
+ *  rather than computed again. */
 void
 projectPhases(const std::vector<Eigen::Vector2d>& points,
               const Ellipse2D& e,
-              std::vector<double>& phases)
+              std::vector<double>& phases,
+              PhaseTrig& trig)
 {
   const double ca = std::cos(e.angle), sa = std::sin(e.angle);
+  trig.cos.resize(points.size());
+  trig.sin.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     // Work in the ellipse frame, where e(phi) = (a cos phi, b sin phi).
     const Eigen::Vector2d d = points[i] - e.center;
     const double x = ca * d.x() + sa * d.y(), y = -sa * d.x() + ca * d.y();
-    const auto distance = [&](double phi) {
-      return std::pow(x - e.a * std::cos(phi), 2) + std::pow(y - e.b * std::sin(phi), 2);
+    const auto distance = [&](double c, double s) {
+      return std::pow(x - e.a * c, 2) + std::pow(y - e.b * s, 2);
     };
     double phi = phases[i];
-    double value = distance(phi);
+    double c = std::cos(phi), s = std::sin(phi);
+    double value = distance(c, s);
     for (int iteration = 0; iteration < 8; ++iteration) {
-      const double c = std::cos(phi), s = std::sin(phi);
       const double rx = x - e.a * c, ry = y - e.b * s;
       // Half the first and second derivatives of the squared distance.
       const double gradient = rx * e.a * s - ry * e.b * c;
@@ -201,21 +226,37 @@ projectPhases(const std::vector<Eigen::Vector2d>& points,
       if (!(curvature > 0.0))
         break; // not locally convex here: keep the linearised phase
       double step = -gradient / curvature;
-      double next_value = distance(phi + step);
+      double next_c = std::cos(phi + step), next_s = std::sin(phi + step);
+      double next_value = distance(next_c, next_s);
       for (int halving = 0; halving < 4 && next_value > value; ++halving) {
         step *= 0.5;
-        next_value = distance(phi + step);
+        next_c = std::cos(phi + step);
+        next_s = std::sin(phi + step);
+        next_value = distance(next_c, next_s);
       }
       if (!(next_value <= value))
         break;
       phi += step;
+      c = next_c;
+      s = next_s;
       value = next_value;
       if (std::abs(step) <= 1e-15 * (1.0 + std::abs(phi)))
         break;
     }
     phases[i] = phi;
+    trig.cos[i] = c;
+    trig.sin[i] = s;
   }
 }
+
+/** computeEllipseFitStep() from the cos and sin of the phases. */
+bool
+ellipseFitStep(const std::vector<Eigen::Vector2d>& points,
+               const Ellipse2D& ellipse,
+               const PhaseTrig& trig,
+               double damping,
+               Eigen::Matrix<double, 5, 1>& delta,
+               std::vector<double>& delta_phases);
 
 bool
 validEllipse(const Ellipse2D& e)
@@ -395,16 +436,16 @@ fitCircleGeometric(const std::vector<Eigen::Vector2d>& points,
   return false;
 }
 
-bool
-computeEllipseFitStep(const std::vector<Eigen::Vector2d>& points,
-                      const Ellipse2D& ellipse,
-                      const std::vector<double>& phases,
-                      double damping,
-                      Eigen::Matrix<double, 5, 1>& delta,
-                      std::vector<double>& delta_phases)
+namespace
 {
-  if (points.size() != phases.size() || !(damping >= 0.0))
-    return false;
+bool
+ellipseFitStep(const std::vector<Eigen::Vector2d>& points,
+               const Ellipse2D& ellipse,
+               const PhaseTrig& trig,
+               double damping,
+               Eigen::Matrix<double, 5, 1>& delta,
+               std::vector<double>& delta_phases)
+{
   using Vector5d = Eigen::Matrix<double, 5, 1>;
   using Matrix5d = Eigen::Matrix<double, 5, 5>;
   const double ca = std::cos(ellipse.angle), sa = std::sin(ellipse.angle);
@@ -420,7 +461,7 @@ computeEllipseFitStep(const std::vector<Eigen::Vector2d>& points,
   std::vector<double> u(points.size()), g(points.size());
   std::vector<Vector5d> w(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double cp = std::cos(phases[i]), sp = std::sin(phases[i]);
+    const double cp = trig.cos[i], sp = trig.sin[i];
     const Eigen::Vector2d residual =
         points[i] - ellipse.center - rotation * Eigen::Vector2d(ellipse.a * cp, ellipse.b * sp);
     // Derivatives of the model point c + R [a cos phi, b sin phi].
@@ -456,6 +497,22 @@ computeEllipseFitStep(const std::vector<Eigen::Vector2d>& points,
   for (std::size_t i = 0; i < points.size(); ++i)
     delta_phases[i] = (g[i] - w[i].dot(delta)) / (u[i] * scale_phases);
   return true;
+}
+} // namespace
+
+bool
+computeEllipseFitStep(const std::vector<Eigen::Vector2d>& points,
+                      const Ellipse2D& ellipse,
+                      const std::vector<double>& phases,
+                      double damping,
+                      Eigen::Matrix<double, 5, 1>& delta,
+                      std::vector<double>& delta_phases)
+{
+  if (points.size() != phases.size() || !(damping >= 0.0))
+    return false;
+  PhaseTrig trig;
+  trig.assign(phases);
+  return ellipseFitStep(points, ellipse, trig, damping, delta, delta_phases);
 }
 
 bool
@@ -501,8 +558,9 @@ fitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
       phases[i] = std::atan2((-sa * d.x() + ca * d.y()) / e.b, (ca * d.x() + sa * d.y()) / e.a);
     }
   }
-  projectPhases(q, e, phases);
-  double cost = ellipseCost(q, e, phases);
+  PhaseTrig trig, trial_trig; // cos and sin of phases and trial_phases
+  projectPhases(q, e, phases, trig);
+  double cost = ellipseCost(q, e, trig);
   result.rms = normalized.scale * std::sqrt(cost / n);
 
   Damping damping;
@@ -511,7 +569,7 @@ fitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
   std::vector<double> trial_phases(q.size());
   while (result.iterations < max_iterations && damping.usable()) {
     ++result.iterations;
-    if (!computeEllipseFitStep(q, e, phases, damping.lambda, delta, delta_phases)) {
+    if (!ellipseFitStep(q, e, trig, damping.lambda, delta, delta_phases)) {
       damping.reject(); // not positive definite: only more damping can help
       continue;
     }
@@ -524,7 +582,7 @@ fitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
       const double ca = std::cos(e.angle), sa = std::sin(e.angle);
       const Eigen::Matrix2d rotation = (Eigen::Matrix2d() << ca, -sa, sa, ca).finished();
       for (std::size_t i = 0; i < q.size(); ++i) {
-        const double cp = std::cos(phases[i]), sp = std::sin(phases[i]);
+        const double cp = trig.cos[i], sp = trig.sin[i];
         const Eigen::Vector2d residual =
             q[i] - e.center - rotation * Eigen::Vector2d(e.a * cp, e.b * sp);
         const Eigen::Vector2d change =
@@ -549,14 +607,15 @@ fitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
     if (validEllipse(trial)) {
       for (std::size_t i = 0; i < q.size(); ++i)
         trial_phases[i] = phases[i] + delta_phases[i];
-      projectPhases(q, trial, trial_phases);
-      trial_cost = ellipseCost(q, trial, trial_phases);
+      projectPhases(q, trial, trial_phases, trial_trig);
+      trial_cost = ellipseCost(q, trial, trial_trig);
       improved = trial_cost < cost;
     }
     if (improved) {
       damping.accept(cost, trial_cost, predicted_cost);
       e = trial;
       phases.swap(trial_phases);
+      trig.swap(trial_trig);
       cost = trial_cost;
       result.ellipse = to_input(e);
       result.rms = normalized.scale * std::sqrt(cost / n);
