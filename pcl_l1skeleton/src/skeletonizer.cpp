@@ -57,6 +57,15 @@ constexpr double kSpurFactor = 1.5;
 constexpr double kJunctionMergeFactor = 2.0;
 // An input point farther than this many node radii (plus h0/2) from its node is an outlier.
 constexpr double kOutlierRadiusFactor = 2.0;
+// The cross-sections of the re-centering reach at least this fraction of h0 around a node
+// (recenterSkeleton's min_scale; they reach 3 local radii, the fit's own scale, where that is
+// more). With h0 itself, a thin tube's sections reached 6 of its radii at least: on the
+// fully degraded 20K ladder and helix they took in other parts and the outliers of a flat
+// bounding box, the fits were refused or pulled, and the nodes stayed on the seen side of
+// one-sided scans (centring 0.76 and 0.61 of the radius). With h0 / 2, over 8 seeds of the
+// 20K report: 277 of 384 cases pass instead of 265 (15 up, 3 down), median centring 0.061
+// instead of 0.103.
+constexpr double kRecenteringScaleRatio = 0.5;
 // Two nodes are candidates for an edge when at least this many pairs of their input points
 // touch (one pair may be an outlier).
 constexpr int kMinContacts = 2;
@@ -333,7 +342,8 @@ skeletonize(const Points& q,
   // Section 4.4: re-centering, which also measures the thickness.
   t_phase = Clock::now();
   if (p.recentering)
-    recenterSkeleton(g, result.radius, q, search, h0, RecenteringOptions{}, p.threads);
+    recenterSkeleton(g, result.radius, q, search, kRecenteringScaleRatio * h0, RecenteringOptions{},
+                     p.threads);
   result.times.recentering = seconds(t_phase);
   result.num_branches = classifyNodes(g, result.type, result.branch);
   result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),

@@ -42,6 +42,17 @@ TEST_P(ShapeTest, TopologyAndGeometryMatchTheTruth)
   }
 }
 
+TEST(Centring, AThinTubeScannedWithEveryDefectIsReCentred)
+{
+  // One view (half the tube), noise, outliers and a density ramp together. The contraction
+  // leaves a one-sided tube's skeleton on the seen side, 0.6-0.7 of the radius off the
+  // axis; the re-centering fits the arcs of the cross-sections, which on this thin helix
+  // (radius 0.1, h0 about 0.18) only works in sections near the tube's own size.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::Helix, "all", kPoints);
+  ASSERT_TRUE(run.ok);
+  EXPECT_LT(run.metrics.centring_median, 0.45);
+}
+
 std::string
 caseName(const ::testing::TestParamInfo<Case>& info)
 {

@@ -544,6 +544,61 @@ openTubeWithTip(const Eigen::Vector3d& tip)
   return t;
 }
 
+/** A thin rod as a fully degraded scan shows it: seen from one side, with noise of an eighth
+ *  of its radius, beside a flat structure whose scanner outliers (uniform in its flat
+ *  bounding box) lie in a band through the rod's own plane; and a chain of skeleton nodes
+ *  along it, off-centre towards the seen side as the contraction leaves them. */
+struct DegradedRod
+{
+  double r = 0.05;
+  Tube tube{Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0), 0.05, 0.05};
+  Points points;
+  pcl::l1skeleton::Graph graph;
+  std::vector<double> radius;
+
+  DegradedRod()
+  {
+    points = sampleTube(tube, 0.5, -0.5 * kPi, 0.5 * kPi, 3000, r / 8.0, 41);
+    Random random(43);
+    for (int i = 0; i < 600; ++i) // the band: 20 r wide along e2, 2 r thick along e1
+      points.push_back(tube.origin + (random.uniform() - 0.5) * tube.axis +
+                       10.0 * r * (2.0 * random.uniform() - 1.0) * tube.e2 +
+                       r * (2.0 * random.uniform() - 1.0) * tube.e1);
+    for (int k = 0; k <= 30; ++k)
+      graph.nodes.push_back(tube.origin + (-0.3 + 0.02 * k) * tube.axis + 0.6 * r * tube.e1);
+    for (int k = 0; k < 30; ++k)
+      graph.edges.push_back({k, k + 1});
+    radius.assign(graph.nodes.size(), 0.6 * r); // a local radius measured off-centre
+  }
+
+  /** Median distance of the interior nodes to the axis, over r. */
+  double
+  medianAxisDistance() const
+  {
+    std::vector<double> d;
+    for (std::size_t v = 1; v + 1 < graph.nodes.size(); ++v)
+      d.push_back(tube.axisDistance(graph.nodes[v]) / r);
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+    return d[d.size() / 2];
+  }
+};
+
+TEST(RecenterSkeleton, AThinRodsSectionsFollowItsRadiusNotALargerFloor)
+{
+  // The sections of a thin rod are fitted within 2 max(min_scale, 1.5 radius) of each node.
+  // With min_scale at the rod's own scale (the skeletonizer passes h0 / 2, here 1.5 r) the
+  // arcs are re-centred. A floor of 3 r, the skeletonizer's h0 before, took in the band of
+  // outliers up to 6 r away: the fits were pulled or refused, and the nodes stayed at 0.6 r
+  // (on the 20K ladder and helix with every defect: centring 0.76 and 0.61 of the radius).
+  DegradedRod rod;
+  const BruteForceSearch search(rod.points);
+  ASSERT_NEAR(rod.medianAxisDistance(), 0.6, 1e-9);
+  const int moved = pcl::l1skeleton::recenterSkeleton(rod.graph, rod.radius, rod.points, search,
+                                                      1.5 * rod.r, RecenteringOptions{}, 1);
+  EXPECT_GE(moved, 20);
+  EXPECT_LT(rod.medianAxisDistance(), 0.2);
+}
+
 TEST(AlignTips, AHookedTipPastAnOpenEndGoesOntoTheAxisInsideTheData)
 {
   // The tip hooks 0.07 off the axis and lies 0.05 past the rim at z = 1.

@@ -23,7 +23,9 @@ namespace l1skeleton
  * \param[in,out] radius per node thickness: replaced by sqrt(a b) of accepted fits
  * \param[in] points input points
  * \param[in] search radius search over points
- * \param[in] min_scale the smallest local scale of a fit (h0)
+ * \param[in] min_scale the smallest local scale of a fit; a node's scale is
+ *  max(min_scale, 1.5 radius[v]), and its cross-section the points within 2 scales of it
+ *  (RecenteringOptions::search_ratio). The skeletonizer passes h0 / 2.
  * \param[in] options the fitting options (ratios of the local scale)
  * \param[in] threads number of threads (0: all); the result does not depend on it
  * \return the number of nodes moved */
