@@ -249,15 +249,6 @@ projectPhases(const std::vector<Eigen::Vector2d>& points,
   }
 }
 
-/** computeEllipseFitStep() from the cos and sin of the phases. */
-bool
-ellipseFitStep(const std::vector<Eigen::Vector2d>& points,
-               const Ellipse2D& ellipse,
-               const PhaseTrig& trig,
-               double damping,
-               Eigen::Matrix<double, 5, 1>& delta,
-               std::vector<double>& delta_phases);
-
 bool
 validEllipse(const Ellipse2D& e)
 {
@@ -438,6 +429,7 @@ fitCircleGeometric(const std::vector<Eigen::Vector2d>& points,
 
 namespace
 {
+/** computeEllipseFitStep() from the cos and sin of the phases. */
 bool
 ellipseFitStep(const std::vector<Eigen::Vector2d>& points,
                const Ellipse2D& ellipse,
