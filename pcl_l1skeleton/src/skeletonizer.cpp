@@ -57,12 +57,13 @@ constexpr double kSpurFactor = 1.5;
 constexpr double kJunctionMergeFactor = 2.0;
 // An input point farther than this many node radii (plus h0/2) from its node is an outlier.
 constexpr double kOutlierRadiusFactor = 2.0;
-// The cross-sections of the re-centering reach at least this fraction of h0 around a node
-// (recenterSkeleton's min_scale; they reach 3 local radii, the fit's own scale, where that is
-// more). With h0 itself, a thin tube's sections reached 6 of its radii at least: on the
-// fully degraded 20K ladder and helix they took in other parts and the outliers of a flat
-// bounding box, the fits were refused or pulled, and the nodes stayed on the seen side of
-// one-sided scans (centring 0.76 and 0.61 of the radius). With h0 / 2, over 8 seeds of the
+// The smallest scale of the re-centering's fits, as a fraction of h0 (recenterSkeleton's
+// min_scale): a section takes the points within twice max(min_scale, 1.5 local radii) of its
+// node, so it reaches h0 or 3 local radii, whichever is more. With h0 itself it reached 2 h0,
+// 6 radii of the 20K ladder's rods: on the fully degraded ladder and helix the sections took
+// in other parts and the outliers of a flat bounding box, the fits were refused or pulled,
+// and the nodes stayed on the seen side of one-sided scans (centring 0.76 and 0.61 of the
+// radius). With h0 / 2, over 8 seeds of the
 // 20K report: 277 of 384 cases pass instead of 265 (15 up, 3 down), median centring 0.061
 // instead of 0.103.
 constexpr double kRecenteringScaleRatio = 0.5;
