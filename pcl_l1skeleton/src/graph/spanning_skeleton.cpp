@@ -31,6 +31,17 @@ holeBound(const Points& nodes, int a, int b, double scale_a, double scale_b, dou
       (nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm();
   return std::max(loop_factor * std::max(scale_a, scale_b), kHolePathToEdgeRatio * edge);
 }
+
+// closesHole's rule for a bound already computed: no path between a and b within it.
+bool
+noPathWithin(const Points& nodes,
+             const std::vector<std::vector<int>>& adj,
+             int a,
+             int b,
+             double bound)
+{
+  return boundedPathLength(nodes, adj, a, b, bound, false) > bound;
+}
 } // namespace
 
 bool
@@ -42,8 +53,7 @@ closesHole(const Points& nodes,
            double scale_b,
            double loop_factor)
 {
-  const double bound = holeBound(nodes, a, b, scale_a, scale_b, loop_factor);
-  return boundedPathLength(nodes, adj, a, b, bound, false) > bound;
+  return noPathWithin(nodes, adj, a, b, holeBound(nodes, a, b, scale_a, scale_b, loop_factor));
 }
 
 double
@@ -140,7 +150,7 @@ spanningSkeleton(const Points& nodes,
     const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
     const double bound = holeBound(nodes, e[0], e[1], scale[a], scale[b], loop_factor);
     if (forest.length(e[0], e[1]) + forest.errorBound(e[0], e[1]) <= bound ||
-        boundedPathLength(nodes, adj, e[0], e[1], bound, false) <= bound)
+        !noPathWithin(nodes, adj, e[0], e[1], bound))
       continue; // not a hole (closesHole, with the forest's shortcut first)
     if (segment_inside && !segment_inside(e[0], e[1]) &&
         !continuesFreeEnd(chosen, adj, e[0], nodes[b], scale[a]) &&
