@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace pcl
 {
@@ -166,13 +167,6 @@ struct PhaseTrig
       cos[i] = std::cos(phases[i]);
       sin[i] = std::sin(phases[i]);
     }
-  }
-
-  void
-  swap(PhaseTrig& other)
-  {
-    cos.swap(other.cos);
-    sin.swap(other.sin);
   }
 };
 
@@ -607,7 +601,7 @@ fitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
       damping.accept(cost, trial_cost, predicted_cost);
       e = trial;
       phases.swap(trial_phases);
-      trig.swap(trial_trig);
+      std::swap(trig, trial_trig);
       cost = trial_cost;
       result.ellipse = to_input(e);
       result.rms = normalized.scale * std::sqrt(cost / n);
