@@ -321,6 +321,9 @@ skeletonize(const Points& q,
   // What is still apart may be apart only in the data: pieces of one branch on either side
   // of what the scanner did not see.
   joinFacingEnds(g, scales, kShortCycleFactor);
+  // And an end may run into another branch across a stretch that the data covers but the
+  // tracing left empty (a thinly scanned corner or T).
+  joinEndsToBranches(g, scales, inside, kShortCycleFactor);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");

@@ -53,6 +53,19 @@ TEST(Centring, AThinTubeScannedWithEveryDefectIsReCentred)
   EXPECT_LT(run.metrics.centring_median, 0.45);
 }
 
+TEST(Loops, ACubeScannedWithEveryDefectKeepsItsFiveLoops)
+{
+  // At this seed one edge's branch stops about 0.45 short of the branch it
+  // runs into: the points of the two do not touch there, and the end faces the other
+  // branch's interior, not another end. Joined to that branch (joinEndsToBranches) the
+  // cube keeps its fifth loop; without it the skeleton has four and one end.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::CubeWireframe, "all", kPoints, 0);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.metrics.components, 1);
+  EXPECT_EQ(run.metrics.loops, 5);
+  EXPECT_EQ(run.metrics.ends, 0);
+}
+
 std::string
 caseName(const ::testing::TestParamInfo<Case>& info)
 {

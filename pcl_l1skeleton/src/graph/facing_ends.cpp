@@ -107,6 +107,66 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
 }
 
 int
+joinEndsToBranches(Graph& g, const NodeScales& scales, const InsideTest& inside, double loop_factor)
+{
+  std::vector<int> component;
+  const int count = connectedComponents(g, component);
+  std::vector<std::vector<int>> adj = adjacency(g);
+  double h_max = 0.0;
+  for (const double h : scales.h)
+    h_max = std::max(h_max, h);
+  if (!(h_max > 0.0) || !std::isfinite(h_max))
+    return 0;
+  UniformGrid grid;
+  grid.build(g.nodes, kReachFactor * h_max);
+  std::vector<int> idx;
+  std::vector<double> d2;
+  // Every free end with every node ahead of it within reach; tried nearest first, so that
+  // an end joins the first tube it runs into.
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (std::size_t a = 0; a < g.nodes.size(); ++a) {
+    if (adj[a].size() != 1)
+      continue;
+    grid.radiusSearch(g.nodes[a], kReachFactor * h_max, idx, d2);
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      const auto v = static_cast<std::size_t>(idx[k]);
+      if (v == a || adj[v].empty())
+        continue;
+      const double d = std::sqrt(d2[k]);
+      if (d > kReachFactor * std::max(scales.h[a], scales.h[v]))
+        continue;
+      if (!continuesFreeEnd(g, adj, static_cast<int>(a), g.nodes[v], holeScale(scales, a)))
+        continue;
+      pairs.emplace_back(d, static_cast<int>(a), static_cast<int>(v));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<int> parent(static_cast<std::size_t>(count));
+  std::iota(parent.begin(), parent.end(), 0);
+  int added = 0;
+  for (const auto& [d, a, v] : pairs) {
+    (void)d;
+    const auto ua = static_cast<std::size_t>(a), uv = static_cast<std::size_t>(v);
+    if (adj[ua].size() != 1)
+      continue; // joined already: one join per end
+    const int ra = unionFindRoot(parent, component[ua]);
+    const int rv = unionFindRoot(parent, component[uv]);
+    if (ra == rv && !closesHole(g.nodes, adj, a, v, holeScale(scales, ua), holeScale(scales, uv),
+                                loop_factor))
+      continue;
+    if (!segmentInsideBetween(inside, g, scales, a, v))
+      continue;
+    parent[static_cast<std::size_t>(std::max(ra, rv))] = std::min(ra, rv);
+    g.edges.push_back({a, v});
+    adj[ua].push_back(v);
+    adj[uv].push_back(a);
+    ++added;
+  }
+  normalizeEdges(g);
+  return added;
+}
+
+int
 dropDoubledTips(Graph& g, const NodeScales& scales, double loop_factor)
 {
   const std::vector<std::vector<int>> adj = adjacency(g);

@@ -5,6 +5,7 @@
 
 #include <pcl_l1skeleton/common/point_types.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
+#include <pcl_l1skeleton/graph/inside_test.h>
 
 #include <vector>
 
@@ -57,6 +58,28 @@ continuesFreeEnd(const Graph& graph,
  * \return the number of edges added */
 int
 joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
+
+/** \brief Join free ends that run into another branch across a stretch the tracing left
+ *  empty (a corner or a T whose tube was scanned thinly, or from one side only).
+ *
+ * The contraction stops a branch short of where it meets another when the samples there
+ * are too few to trace (a sparse or half-seen stretch): the end points at the other
+ * branch's tube, with the data continuing between them. The point-to-node contacts of
+ * spanningSkeleton do not see it once the stretch is longer than the reach of a node's
+ * points, and joinFacingEnds needs two ends.
+ *
+ * A free end a is joined to the nearest node v such that: v lies within the reach of a join
+ * (twice the larger h of the two, as in joinFacingEnds), ahead of a (continuesFreeEnd over
+ * holeScale(a)); the segment a-v stays inside the shape (InsideTest, the test of
+ * connectComponents); and the new edge closes a hole (closesHole with loop_factor) or joins
+ * two components. Each end takes at most one join, the shortest first.
+ * \param[in,out] graph the skeleton
+ * \param[in] scales per node the radius and the h at which it formed
+ * \param[in] inside the test that a new edge stays in the shape
+ * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
+ * \return the number of edges added */
+int
+joinEndsToBranches(Graph& graph, const NodeScales& scales, const InsideTest& inside, double loop_factor);
 
 /** \brief Drop the free ends whose branch is a second trace of another branch's tube.
  *
