@@ -53,6 +53,17 @@ TEST(Centring, AThinTubeScannedWithEveryDefectIsReCentred)
   EXPECT_LT(run.metrics.centring_median, 0.45);
 }
 
+TEST(Centring, ThinArmsOfANoisyScanAreReCentred)
+{
+  // The noise preset is 0.5% of the box diagonal: a fifth of the star's arm radius or more,
+  // so every fit of its sections has an RMS above max_rms_ratio. The loose fit of a noisy
+  // tube (pinned centre, no lack of fit, away from the joint) takes them: centring median
+  // 0.03 instead of the contraction's 0.16 of the radius.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::Star, "noise", kPoints, 0);
+  ASSERT_TRUE(run.ok);
+  EXPECT_LT(run.metrics.centring_median, 0.08);
+}
+
 TEST(Loops, ACubeScannedWithEveryDefectKeepsItsFiveLoops)
 {
   // At this seed one edge's branch stops about 0.45 short of the branch it

@@ -4,7 +4,8 @@
  * Statistics of a cross-section about a fitted circle, used by the re-centering
  * (Section 4.4): the median, the residual RMS, the robust trimming and the standard
  * deviation of the fitted centre, against values known in closed form and, for the centre,
- * against the scatter of repeated fits.
+ * against the scatter of repeated fits; the sector lack of fit in closed form, and on a noisy
+ * tube's section against a section of two tubes.
  */
 #include <pcl_l1skeleton/recentering/circle_statistics.h>
 #include <pcl_l1skeleton/recentering/ellipse_fit.h>
@@ -23,6 +24,7 @@ namespace
 {
 using pcl::l1skeleton::circleCenterStd;
 using pcl::l1skeleton::circleRms;
+using pcl::l1skeleton::circleSectorLackOfFit;
 using pcl::l1skeleton::trimToCircle;
 using Points2 = std::vector<Eigen::Vector2d>;
 
@@ -150,6 +152,72 @@ TEST(CircleCenterStd, IsInfiniteWhenTheCentreIsNotDetermined)
   const Points2 ray = {{1.0, 0.0}, {1.1, 0.0}, {0.9, 0.0}, {1.2, 0.0}, {0.8, 0.0}};
   EXPECT_EQ(circleCenterStd(ray, c, 1.0), inf);
   EXPECT_EQ(circleCenterStd({}, c, 1.0), inf);
+}
+
+TEST(CircleSectorLackOfFit, ZeroForNoiseThatCancelsInEverySector)
+{
+  const Eigen::Vector2d c(0.3, -0.2);
+  Points2 cancelling;
+  for (int k = 0; k < 64; ++k) {
+    // +0.1 and -0.1 alternate: each 45-degree sector holds 8 points, 4 of each.
+    cancelling.push_back(offsetPoint(c, 1.5, 2.0 * kPi * (k + 0.5) / 64.0, k % 2 == 0 ? 0.1 : -0.1));
+  }
+  EXPECT_NEAR(circleSectorLackOfFit(cancelling, c, 1.5), 0.0, 1e-9);
+  EXPECT_EQ(circleSectorLackOfFit({}, c, 1.5), 0.0);
+  // Residuals all exactly 0: nothing to compare them with.
+  EXPECT_EQ(circleSectorLackOfFit({{1.5, 0.0}, {0.0, 1.5}, {-1.5, 0.0}, {0.0, -1.5}}, {0.0, 0.0}, 1.5, 1), 0.0);
+}
+
+TEST(CircleSectorLackOfFit, AWrongRadiusGivesTheRootOfTheSectorCount)
+{
+  // Every residual is +0.05: the RMS is 0.05, every sector's mean is 0.05, and its standard
+  // error 0.05 / sqrt(n), so the value is sqrt(n) for the fullest sector (n = 16).
+  const Eigen::Vector2d c(-1.0, 2.0);
+  Points2 points;
+  for (int k = 0; k < 8 * 16; ++k)
+    points.push_back(offsetPoint(c, 0.5, 2.0 * kPi * (k + 0.5) / 128.0, 0.05));
+  EXPECT_NEAR(circleSectorLackOfFit(points, c, 0.5), 4.0, 1e-9);
+  // A sector below min_per_sector does not count: 3 more points far out in a sector of
+  // their own make the value theirs only when they are allowed to.
+  Points2 lopsided;
+  for (int k = 0; k < 40; ++k)
+    lopsided.push_back(offsetPoint(c, 0.5, 0.1 + 0.01 * k, 0.01 * (k % 2 == 0 ? 1.0 : -1.0)));
+  for (int k = 0; k < 3; ++k)
+    lopsided.push_back(offsetPoint(c, 0.5, kPi / 2.0 + 0.1 * k, 0.3));
+  const double with_three = circleSectorLackOfFit(lopsided, c, 0.5, 3);
+  const double without = circleSectorLackOfFit(lopsided, c, 0.5, 4);
+  EXPECT_GT(with_three, 1.5);
+  EXPECT_LT(without, 0.5);
+}
+
+TEST(CircleSectorLackOfFit, TellsANoisyTubeFromACircleRoundTwoTubes)
+{
+  // Noise of a quarter of the radius on one tube's full section, against the sections of
+  // two touching tubes of the same radius with the same noise, each fitted by the
+  // geometric circle fit. The RMS alone does not tell them apart at the noisy threshold
+  // (0.3 r); the sectors do.
+  std::mt19937_64 rng(41);
+  std::normal_distribution<double> noise(0.0, 0.25);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
+  Points2 one, two;
+  for (int k = 0; k < 240; ++k) {
+    one.push_back(offsetPoint({0.0, 0.0}, 1.0, angle(rng), noise(rng)));
+    const Eigen::Vector2d centre(k % 2 == 0 ? -1.0 : 1.0, 0.0);
+    two.push_back(offsetPoint(centre, 1.0, angle(rng), noise(rng)));
+  }
+  const auto fit = [](const Points2& p, Eigen::Vector2d& c, double& r) {
+    Eigen::Vector2d c0;
+    double r0 = 0.0;
+    return pcl::l1skeleton::fitCircleAlgebraic(p, c0, r0) &&
+           pcl::l1skeleton::fitCircleGeometric(p, c0, r0, c, r, 100);
+  };
+  Eigen::Vector2d c1, c2;
+  double r1 = 0.0, r2 = 0.0;
+  ASSERT_TRUE(fit(one, c1, r1));
+  ASSERT_TRUE(fit(two, c2, r2));
+  EXPECT_LT(circleRms(one, c1, r1), 0.3 * r1);
+  EXPECT_LT(circleSectorLackOfFit(one, c1, r1), 3.5);
+  EXPECT_GT(circleSectorLackOfFit(two, c2, r2), 3.5);
 }
 
 } // namespace

@@ -260,9 +260,18 @@ TEST(Recentering, OutliersInTheSectionAreTrimmedBeforeTheFit)
   const Eigen::Vector3d x = tube.origin + 0.6 * r * tube.e1;
   RecenteringOptions untrimmed;
   untrimmed.trim_factor = 0.0;
+  untrimmed.max_noisy_rms_ratio = 0.0;
   const RecenteredNode plain =
       pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search, untrimmed);
   EXPECT_FALSE(plain.moved);
+  // The loose test of a noisy tube (max_noisy_rms_ratio) takes the untrimmed circle here:
+  // the few outliers in the slab leave it pinned and without lack of fit.
+  RecenteringOptions loose;
+  loose.trim_factor = 0.0;
+  const RecenteredNode loose_node =
+      pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search, loose);
+  EXPECT_TRUE(loose_node.moved);
+  EXPECT_LT(tube.axisDistance(loose_node.position), 0.05 * r);
   const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, r, cloud, search);
   EXPECT_TRUE(node.moved);
   EXPECT_LT(tube.axisDistance(node.position), 0.05 * r);
@@ -290,6 +299,59 @@ TEST(Recentering, ATrimmedFitWithAnUndeterminedCentreIsRefused)
   EXPECT_GT(loose.radius, 1.3 * r);
   EXPECT_GT(tube.axisDistance(loose.position), 0.5 * r);
   const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search);
+  EXPECT_FALSE(node.moved);
+  EXPECT_EQ(node.position, x);
+}
+
+TEST(Recentering, ANoisyTubeIsReCentredByItsLooseCircle)
+{
+  // A thin tube seen all round, with noise of a quarter of its radius (what a scanner's
+  // noise, a fixed fraction of the scan, is on its thinnest parts): every fit's RMS is
+  // above max_rms_ratio. Its circle is pinned by the whole rim and has no lack of fit,
+  // so the loose test takes it; turned off, the node stays where the contraction left it.
+  const double r = 0.1;
+  const Tube tube(Eigen::Vector3d(0.2, 0.1, 0.0), Eigen::Vector3d(0.1, 1.0, 0.3), r, r);
+  const Points cloud = sampleTube(tube, 4.0 * r, 0.0, 2.0 * kPi, 2000, 0.25 * r, 43);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.5 * r * tube.e1;
+  const double h = 1.5 * r;
+  RecenteringOptions strict;
+  strict.max_noisy_rms_ratio = 0.0;
+  const RecenteredNode kept = pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search, strict);
+  EXPECT_FALSE(kept.moved);
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, h, cloud, search);
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT(tube.axisDistance(node.position), 0.1 * r);
+  EXPECT_NEAR(node.radius, r, 0.1 * r);
+}
+
+TEST(Recentering, ALooseCircleRoundTwoTubesIsRefusedByItsLackOfFit)
+{
+  // Two noisy tubes side by side, their axes 2 radii apart (touching), and a node between
+  // them: the section holds both rims, and one circle round them fits loosely. With the RMS and centre tests
+  // of the loose fit opened wide, the lack of fit alone refuses that circle: its residuals
+  // run in sectors (inside the pair in some, outside in others). Without it, the node moves
+  // to the circle's centre, off both axes.
+  const double r = 0.1;
+  const Eigen::Vector3d axis(0.0, 0.0, 1.0);
+  const Tube left(Eigen::Vector3d(-1.0 * r, 0.0, 0.0), axis, r, r);
+  const Tube right(Eigen::Vector3d(1.0 * r, 0.0, 0.0), axis, r, r);
+  Points cloud = sampleTube(left, 4.0 * r, 0.0, 2.0 * kPi, 2000, 0.1 * r, 47);
+  const Points more = sampleTube(right, 4.0 * r, 0.0, 2.0 * kPi, 2000, 0.1 * r, 53);
+  cloud.insert(cloud.end(), more.begin(), more.end());
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x(0.0, 0.3 * r, 0.0);
+  const double h = 2.0 * r;
+  RecenteringOptions wide;
+  wide.max_noisy_rms_ratio = 1.0;
+  wide.max_center_std_ratio = std::numeric_limits<double>::infinity();
+  RecenteringOptions no_lack_of_fit = wide;
+  no_lack_of_fit.max_lack_of_fit = std::numeric_limits<double>::infinity();
+  const RecenteredNode loose =
+      pcl::l1skeleton::recenterNode(x, axis, h, cloud, search, no_lack_of_fit);
+  EXPECT_TRUE(loose.moved);
+  EXPECT_GT(std::min(left.axisDistance(loose.position), right.axisDistance(loose.position)), 0.5 * r);
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, axis, h, cloud, search, wide);
   EXPECT_FALSE(node.moved);
   EXPECT_EQ(node.position, x);
 }
@@ -430,10 +492,16 @@ TEST(Recentering, InvalidArgumentsLeaveTheNodeUnchanged)
   bad_trim.trim_factor = -1.0;
   RecenteringOptions bad_center;
   bad_center.max_center_std_ratio = -0.1;
+  RecenteringOptions bad_noisy;
+  bad_noisy.max_noisy_rms_ratio = -0.1;
+  RecenteringOptions bad_lack_of_fit;
+  bad_lack_of_fit.max_lack_of_fit = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(bad_slab.validate().empty());
   EXPECT_FALSE(bad_points.validate().empty());
   EXPECT_FALSE(bad_trim.validate().empty());
   EXPECT_FALSE(bad_center.validate().empty());
+  EXPECT_FALSE(bad_noisy.validate().empty());
+  EXPECT_FALSE(bad_lack_of_fit.validate().empty());
   EXPECT_TRUE(RecenteringOptions().validate().empty());
   const RecenteredNode nodes[] = {
       pcl::l1skeleton::recenterNode(x, Eigen::Vector3d::Zero(), 1.0, cloud, search),
@@ -597,6 +665,33 @@ TEST(RecenterSkeleton, AThinRodsSectionsFollowItsRadiusNotALargerFloor)
                                                       1.5 * rod.r, RecenteringOptions{}, 1);
   EXPECT_GE(moved, 20);
   EXPECT_LT(rod.medianAxisDistance(), 0.2);
+}
+
+TEST(RecenterSkeleton, NoLooseFitWhereASectionsWindowHoldsAJunction)
+{
+  // A noisy tube (noise a quarter of its radius: only the loose fit of a noisy tube takes
+  // its sections), its branch laid half a radius off the axis, with a side branch leaving
+  // node 5: a junction. Sections within 2 * 1.5 r of it would cut the side branch's tube in
+  // a real scan, so there the loose fit is not used and the nodes stay off the axis;
+  // farther along, they are re-centred.
+  const double r = 0.1;
+  const Tube tube(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), r, r);
+  const Points cloud = sampleTube(tube, 30.0 * r, 0.0, 2.0 * kPi, 12000, 0.25 * r, 59);
+  const BruteForceSearch search(cloud);
+  pcl::l1skeleton::Graph g;
+  for (int k = 0; k <= 40; ++k)
+    g.nodes.push_back(Eigen::Vector3d(-2.0 + 0.1 * k, 0.0, 0.0) + 0.5 * r * tube.e1);
+  for (int k = 0; k < 40; ++k)
+    g.edges.push_back({k, k + 1});
+  g.nodes.push_back(g.nodes[5] + Eigen::Vector3d(0.0, 0.0, 0.3));
+  g.edges.push_back({5, 41});
+  std::vector<double> radius(g.nodes.size(), r);
+  pcl::l1skeleton::recenterSkeleton(g, radius, cloud, search, 1.5 * r, RecenteringOptions{}, 1);
+  // Nodes 3-7 lie within 0.3 of the junction (node 5 itself is not fitted).
+  for (const int v : {4, 6})
+    EXPECT_GT(tube.axisDistance(g.nodes[static_cast<std::size_t>(v)]), 0.4 * r) << "node " << v;
+  for (const int v : {15, 20, 25, 30})
+    EXPECT_LT(tube.axisDistance(g.nodes[static_cast<std::size_t>(v)]), 0.15 * r) << "node " << v;
 }
 
 TEST(AlignTips, AHookedTipPastAnOpenEndGoesOntoTheAxisInsideTheData)

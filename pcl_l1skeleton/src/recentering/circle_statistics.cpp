@@ -82,5 +82,38 @@ circleCenterStd(const std::vector<Eigen::Vector2d>& points,
   return std::sqrt(std::max(0.0, eigen.eigenvalues()(1)));
 }
 
+double
+circleSectorLackOfFit(const std::vector<Eigen::Vector2d>& points,
+                      const Eigen::Vector2d& center,
+                      double radius,
+                      int min_per_sector)
+{
+  constexpr int kSectors = 8;
+  constexpr double kPi = 3.14159265358979323846;
+  double sum[kSectors] = {};
+  int count[kSectors] = {};
+  double sum_sq = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d d = p - center;
+    const double e = d.norm() - radius;
+    sum_sq += e * e;
+    // atan2 is in [-pi, pi]; pi itself joins the last sector.
+    const int k = static_cast<int>(std::floor((std::atan2(d.y(), d.x()) + kPi) / (2.0 * kPi / kSectors)));
+    const int sector = std::min(std::max(k, 0), kSectors - 1);
+    sum[sector] += e;
+    ++count[sector];
+  }
+  if (points.empty() || !(sum_sq > 0.0))
+    return 0.0;
+  const double rms = std::sqrt(sum_sq / static_cast<double>(points.size()));
+  double worst = 0.0;
+  for (int k = 0; k < kSectors; ++k)
+    if (count[k] >= std::max(min_per_sector, 1)) {
+      const double n = static_cast<double>(count[k]);
+      worst = std::max(worst, std::abs(sum[k] / n) * std::sqrt(n) / rms);
+    }
+  return worst;
+}
+
 } // namespace l1skeleton
 } // namespace pcl

@@ -36,6 +36,15 @@ recenterSkeleton(Graph& g,
   const auto n = static_cast<std::ptrdiff_t>(g.nodes.size());
   std::vector<RecenteredNode> fitted(g.nodes.size());
   std::vector<char> tried(g.nodes.size(), 0);
+  // A section whose window holds a junction cuts more than one tube: there the loose fit of
+  // a noisy tube (max_noisy_rms_ratio) can be a circle round two arms whose noise hides the
+  // lack of fit (on the noisy Y scan of ../shared/data it bent both arms towards the fork).
+  std::vector<Eigen::Vector3d> junctions;
+  for (std::size_t v = 0; v < g.nodes.size(); ++v)
+    if (adj[v].size() >= 3)
+      junctions.push_back(g.nodes[v]);
+  RecenteringOptions near_junction = options;
+  near_junction.max_noisy_rms_ratio = 0.0;
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
 #pragma omp parallel for num_threads(nthreads) schedule(dynamic, 8) if (n > 64)
@@ -47,8 +56,13 @@ recenterSkeleton(Graph& g,
     if (tangent.norm() <= 0.0)
       continue;
     const double scale = std::max(min_scale, kScalePerRadius * radius[static_cast<std::size_t>(v)]);
+    const Eigen::Vector3d& x = g.nodes[static_cast<std::size_t>(v)];
+    const double window = options.search_ratio * scale;
+    const bool sees_junction = std::any_of(junctions.begin(), junctions.end(), [&](const Eigen::Vector3d& j) {
+      return (j - x).squaredNorm() <= window * window;
+    });
     fitted[static_cast<std::size_t>(v)] =
-        recenterNode(g.nodes[static_cast<std::size_t>(v)], tangent.normalized(), scale, points, search, options);
+        recenterNode(x, tangent.normalized(), scale, points, search, sees_junction ? near_junction : options);
     tried[static_cast<std::size_t>(v)] = 1;
   }
   int moved = 0;

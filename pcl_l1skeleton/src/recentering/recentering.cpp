@@ -74,6 +74,10 @@ RecenteringOptions::validate() const
     message << "trim_factor is " << trim_factor << ", must be finite and >= 0 (0: no trimming)";
   else if (!(max_center_std_ratio >= 0.0)) // infinity allowed: no limit
     message << "max_center_std_ratio is " << max_center_std_ratio << ", must be >= 0";
+  else if (!(std::isfinite(max_noisy_rms_ratio) && max_noisy_rms_ratio >= 0.0))
+    message << "max_noisy_rms_ratio is " << max_noisy_rms_ratio << ", must be finite and >= 0 (0: off)";
+  else if (!(max_lack_of_fit >= 0.0)) // infinity allowed: no limit
+    message << "max_lack_of_fit is " << max_lack_of_fit << ", must be >= 0";
   else if (max_iterations < 1)
     message << "max_iterations is " << max_iterations << ", must be >= 1";
   else if (max_points < min_points)
@@ -187,6 +191,12 @@ recenterNode(const Eigen::Vector3d& x,
               options.max_center_std_ratio * trimmed_radius)
         return take(trimmed_center, trimmed_radius);
     }
+    // A noisy tube: a loose circle, taken only where it is pinned and is the right model.
+    if (radius > 0.0 && center.norm() <= max_shift &&
+        circleRms(section, center, radius) <= options.max_noisy_rms_ratio * radius &&
+        circleCenterStd(section, center, radius) <= options.max_center_std_ratio * radius &&
+        circleSectorLackOfFit(section, center, radius) <= options.max_lack_of_fit)
+      return take(center, radius);
   }
 
   const std::vector<Eigen::Vector2d> whole = project(in_slab);

@@ -47,5 +47,23 @@ circleCenterStd(const std::vector<Eigen::Vector2d>& points,
                 const Eigen::Vector2d& center,
                 double radius);
 
+/** \brief Lack of fit of a circle (c, r) to the points, sector by sector: the largest
+ *  |mean residual| over the eight 45-degree sectors around c that hold at least
+ *  min_per_sector points, in units of that mean's standard error rms / sqrt(n), with rms the
+ *  RMS residual of all the points.
+ *
+ * Where the circle is the right model, a sector's residuals are noise about 0, and this is
+ * the largest of up to eight standard normal values (above 3.5 with a probability of about
+ * 0.4%). Where it is not (a circle over two tubes beside a junction, round a flat patch, or
+ * of the wrong size for its arc) the residuals run positive in some sectors and negative in
+ * others, and the value grows with the square root of the point count. So it tells a noisy
+ * section of a tube from a section of something else, which the RMS alone does not.
+ * 0 when no sector holds min_per_sector points or the residuals are all 0. */
+double
+circleSectorLackOfFit(const std::vector<Eigen::Vector2d>& points,
+                      const Eigen::Vector2d& center,
+                      double radius,
+                      int min_per_sector = 4);
+
 } // namespace l1skeleton
 } // namespace pcl

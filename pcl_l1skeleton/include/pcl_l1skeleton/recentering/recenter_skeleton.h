@@ -18,7 +18,10 @@ namespace l1skeleton
  *  plane, when the fit is accepted; the ends are aligned with their branches
  *  (alignTipsWithBranches); then each branch is smoothed once more with its junctions and
  *  ends fixed. Junctions keep their position: their normal plane is not
- *  defined by one branch.
+ *  defined by one branch. A node whose cross-section window holds a junction is fitted
+ *  without the loose fit of a noisy tube (RecenteringOptions::max_noisy_rms_ratio): its
+ *  section cuts the other branches' tubes too, and a circle round two of them can fit as
+ *  loosely as a noisy tube.
  * \param[in,out] graph the skeleton (positions change, topology does not)
  * \param[in,out] radius per node thickness: replaced by sqrt(a b) of accepted fits
  * \param[in] points input points

@@ -54,6 +54,20 @@ struct RecenteringOptions
    *  scanned from one side) leaves the centre undetermined: a trimmed fit there drifts by
    *  most of a radius, and this test refuses it, as the RMS test refused the untrimmed one. */
   double max_center_std_ratio = 0.04;
+  /** \brief Largest RMS residual, as a ratio of the radius, of a noisy circle (0.3): when no
+   *  fit above is accepted, the circle of the whole cross-section is still taken when its
+   *  RMS is at most this, its centre is well determined (max_center_std_ratio) and the
+   *  circle is the right model for the section (max_lack_of_fit). A scanner's noise is a
+   *  fixed fraction of the scan's size, so on thin tubes it is a fifth of the radius or
+   *  more, above max_rms_ratio: on the noisy synthetic scans of the 20K report (star,
+   *  ladder, figure, cube), every such fit was refused and the skeleton kept the
+   *  contraction's 0.15 radii of centring error. 0 turns this off. */
+  double max_noisy_rms_ratio = 0.3;
+  /** \brief Largest accepted circleSectorLackOfFit of a noisy circle (3.5): a circle over two
+   *  tubes near a junction has an RMS as low as a noisy tube's, but its residuals run in
+   *  sectors (on a clean Y, such fits moved nodes off the axis when only the RMS and the
+   *  centre were tested). */
+  double max_lack_of_fit = 3.5;
   /** \brief Cap on the Gauss-Newton steps of each fit (100). */
   int max_iterations = 100;
   /** \brief Most projected points a fit uses (256, >= min_points): a denser section is
@@ -102,7 +116,10 @@ struct RecenteredNode
  * otherwise the circle centre, under the same tests (with a = b = r). When neither is
  * accepted, the points far from the circle are trimmed (options.trim_factor) and the circle
  * fitted to the rest is taken under the same tests, when its centre is well determined
- * (options.max_center_std_ratio); otherwise x stays.
+ * (options.max_center_std_ratio). Last, the untrimmed circle is taken when it passes the
+ * shift test with an RMS of at most options.max_noisy_rms_ratio * r, a well determined centre
+ * and no lack of fit (circleSectorLackOfFit <= options.max_lack_of_fit): a tube whose noise
+ * is large for its radius. Otherwise x stays.
  * Fitting a centre instead of taking a median is what corrects nodes where one side of
  * the surface is missing (a single scanner view), since an arc fixes its centre.
  * \param[in] x the node position
