@@ -57,25 +57,16 @@ torusSurface(int count, std::uint64_t seed)
   return q;
 }
 
-// Points on the side of a cylinder of radius kTube around the segment a-b.
 void
 addTube(Points& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int count, unit::Random& rng)
 {
-  const Eigen::Vector3d axis = (b - a).normalized();
-  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
-  for (int i = 0; i < count; ++i) {
-    const double t = rng.uniform(), phi = 2.0 * kPi * rng.uniform();
-    q.push_back(a + t * (b - a) + kTube * (std::cos(phi) * u + std::sin(phi) * v));
-  }
+  unit::addTubeSurface(q, a, b, kTube, count, rng);
 }
 
 NodeScales
 uniformScales(const Graph& g, double h)
 {
-  NodeScales s;
-  s.radius.assign(g.nodes.size(), kTube);
-  s.h.assign(g.nodes.size(), h);
-  return s;
+  return unit::uniformScales(g, kTube, h);
 }
 
 // The torus centerline at 5-degree steps, with nodes 0-1, 24-25 and 48-49 left out: three

@@ -32,7 +32,6 @@ using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::NodeScales;
 using pcl::l1skeleton::Points;
 using unit::hasEdge;
-using unit::kPi;
 
 constexpr double kTube = 0.1;
 // h = 0.4 at every node: the reach of a join is 0.8, the span of an end direction
@@ -46,13 +45,7 @@ constexpr double kLoopFactor = 6.0;
 void
 addTube(Points& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b, unit::Random& rng)
 {
-  const Eigen::Vector3d axis = (b - a).normalized();
-  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
-  const int count = static_cast<int>(2000.0 * (b - a).norm());
-  for (int i = 0; i < count; ++i) {
-    const double t = rng.uniform(), phi = 2.0 * kPi * rng.uniform();
-    q.push_back(a + t * (b - a) + kTube * (std::cos(phi) * u + std::sin(phi) * v));
-  }
+  unit::addTubeSurface(q, a, b, kTube, static_cast<int>(2000.0 * (b - a).norm()), rng);
 }
 
 // A path through the corners, with nodes every 0.2 along each leg (one chain, two ends).
@@ -76,10 +69,7 @@ polyline(const std::vector<Eigen::Vector3d>& corners)
 NodeScales
 uniformScales(const Graph& g)
 {
-  NodeScales s;
-  s.radius.assign(g.nodes.size(), kTube);
-  s.h.assign(g.nodes.size(), kH);
-  return s;
+  return unit::uniformScales(g, kTube, kH);
 }
 
 // The square of tubes with corners (0,0), (2,0), (2,2), (0,2), traced as one path from

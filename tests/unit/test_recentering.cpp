@@ -328,10 +328,10 @@ TEST(Recentering, ANoisyTubeIsReCentredByItsLooseCircle)
 TEST(Recentering, ALooseCircleRoundTwoTubesIsRefusedByItsLackOfFit)
 {
   // Two noisy tubes side by side, their axes 2 radii apart (touching), and a node between
-  // them: the section holds both rims, and one circle round them fits loosely. With the RMS and centre tests
-  // of the loose fit opened wide, the lack of fit alone refuses that circle: its residuals
-  // run in sectors (inside the pair in some, outside in others). Without it, the node moves
-  // to the circle's centre, off both axes.
+  // them: the section holds both rims, and one circle round them fits loosely. With the
+  // RMS and centre tests of the loose fit opened wide, the lack of fit alone refuses that
+  // circle: its residuals run in sectors (inside the pair in some, outside in others).
+  // Without it, the node moves to the circle's centre, off both axes.
   const double r = 0.1;
   const Eigen::Vector3d axis(0.0, 0.0, 1.0);
   const Tube left(Eigen::Vector3d(-1.0 * r, 0.0, 0.0), axis, r, r);

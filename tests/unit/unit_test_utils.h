@@ -8,6 +8,7 @@
 
 #include <pcl_l1skeleton/common/neighbor_search.h>
 #include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/graph/graph_cleanup.h>
 
 #include <algorithm>
 #include <cmath>
@@ -196,6 +197,29 @@ addArc(pcl::l1skeleton::Graph& g, double r, int from_deg, int to_deg, int step_d
   for (int i = first + 1; i < static_cast<int>(g.nodes.size()); ++i)
     g.edges.push_back({i - 1, i});
   return first;
+}
+
+/** \brief Append count points, uniform in (t, phi), on the side of the cylinder of the given
+ *  radius around the segment a-b (no caps). */
+inline void
+addTubeSurface(Points& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, int count, Random& rng)
+{
+  const Eigen::Vector3d axis = (b - a).normalized();
+  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+  for (int i = 0; i < count; ++i) {
+    const double t = rng.uniform(), phi = 2.0 * kPi * rng.uniform();
+    q.push_back(a + t * (b - a) + radius * (std::cos(phi) * u + std::sin(phi) * v));
+  }
+}
+
+/** \brief The same local radius and formation h at every node of g. */
+inline pcl::l1skeleton::NodeScales
+uniformScales(const pcl::l1skeleton::Graph& g, double radius, double h)
+{
+  pcl::l1skeleton::NodeScales s;
+  s.radius.assign(g.nodes.size(), radius);
+  s.h.assign(g.nodes.size(), h);
+  return s;
 }
 
 /** \brief Whether the graph has an edge between a and b, in either direction. */
