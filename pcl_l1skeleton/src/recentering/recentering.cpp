@@ -142,9 +142,10 @@ recenterNode(const Eigen::Vector3d& x,
 
   const double max_shift = options.max_shift_ratio * local_scale;
   const bool enough = section.size() >= static_cast<std::size_t>(options.min_points);
-  const auto accept = [&](const Eigen::Vector2d& fit_center, double a, double b, double rms) {
+  const auto accept = [&](const Eigen::Vector2d& fit_center, double a, double b, double rms,
+                          double rms_ratio) {
     return b > 0.0 && a <= options.max_axis_ratio * b && fit_center.norm() <= max_shift &&
-           rms <= options.max_rms_ratio * b;
+           rms <= rms_ratio * b;
   };
 
   // Taubin's algebraic circle refined by the geometric fit.
@@ -172,9 +173,10 @@ recenterNode(const Eigen::Vector3d& x,
     circle.a = circle.b = radius;
     EllipseFitResult fit;
     const bool converged = fitEllipseGeometric(section, circle, fit, options.max_iterations);
-    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms))
+    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms, options.max_rms_ratio))
       return take(fit.ellipse.center, std::sqrt(fit.ellipse.a * fit.ellipse.b));
-    if (accept(center, radius, radius, circleRms(section, center, radius)))
+    const double circle_rms = circleRms(section, center, radius); // also the loose test's
+    if (accept(center, radius, radius, circle_rms, options.max_rms_ratio))
       return take(center, radius);
     // Both refused: once more without the points far from the circle, circle only (an
     // ellipse has two more unknowns to drift with), and only where its centre is pinned.
@@ -186,14 +188,13 @@ recenterNode(const Eigen::Vector3d& x,
       if (kept.size() < section.size() && 2 * kept.size() >= section.size() &&
           fitCircle(kept, trimmed_center, trimmed_radius) &&
           accept(trimmed_center, trimmed_radius, trimmed_radius,
-                 circleRms(kept, trimmed_center, trimmed_radius)) &&
+                 circleRms(kept, trimmed_center, trimmed_radius), options.max_rms_ratio) &&
           circleCenterStd(kept, trimmed_center, trimmed_radius) <=
               options.max_center_std_ratio * trimmed_radius)
         return take(trimmed_center, trimmed_radius);
     }
     // A noisy tube: a loose circle, taken only where it is pinned and is the right model.
-    if (radius > 0.0 && center.norm() <= max_shift &&
-        circleRms(section, center, radius) <= options.max_noisy_rms_ratio * radius &&
+    if (accept(center, radius, radius, circle_rms, options.max_noisy_rms_ratio) &&
         circleCenterStd(section, center, radius) <= options.max_center_std_ratio * radius &&
         circleSectorLackOfFit(section, center, radius) <= options.max_lack_of_fit)
       return take(center, radius);
