@@ -4,13 +4,13 @@
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/graph/branch_walk.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
+#include <pcl_l1skeleton/graph/piece_joins.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <tuple>
 
 namespace pcl
@@ -58,9 +58,8 @@ continuesFreeEnd(const Graph& g,
 int
 joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
 {
-  std::vector<int> component;
-  const int count = connectedComponents(g, component);
-  std::vector<std::vector<int>> adj = adjacency(g);
+  PieceJoins pieces(g);
+  const std::vector<std::vector<int>>& adj = pieces.adjacency();
   std::vector<int> ends;
   for (std::size_t v = 0; v < g.nodes.size(); ++v)
     if (adj[v].size() == 1)
@@ -79,8 +78,6 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
       pairs.emplace_back(d, ends[i], ends[j]);
     }
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> parent(static_cast<std::size_t>(count));
-  std::iota(parent.begin(), parent.end(), 0);
   std::vector<char> joined(g.nodes.size(), 0);
   int added = 0;
   for (const auto& [d, a, b] : pairs) {
@@ -88,17 +85,12 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     if (joined[ua] || joined[ub])
       continue;
-    const int ra = unionFindRoot(parent, component[ua]);
-    const int rb = unionFindRoot(parent, component[ub]);
     // Within one piece the join closes a cycle: kept only when it is a hole of the shape
     // (a ring whose scan has a gap), not a knot.
-    if (ra == rb && !closesHole(g.nodes, adj, a, b, holeScale(scales, ua), holeScale(scales, ub),
-                                loop_factor))
+    if (pieces.samePiece(a, b) &&
+        !closesHole(g.nodes, adj, a, b, holeScale(scales, ua), holeScale(scales, ub), loop_factor))
       continue;
-    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
-    g.edges.push_back({a, b});
-    adj[ua].push_back(b);
-    adj[ub].push_back(a);
+    pieces.join(g, a, b);
     joined[ua] = joined[ub] = 1;
     ++added;
   }
@@ -109,9 +101,8 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
 int
 joinEndsToBranches(Graph& g, const NodeScales& scales, const InsideTest& inside, double loop_factor)
 {
-  std::vector<int> component;
-  const int count = connectedComponents(g, component);
-  std::vector<std::vector<int>> adj = adjacency(g);
+  PieceJoins pieces(g);
+  const std::vector<std::vector<int>>& adj = pieces.adjacency();
   double h_max = 0.0;
   for (const double h : scales.h)
     h_max = std::max(h_max, h);
@@ -141,25 +132,18 @@ joinEndsToBranches(Graph& g, const NodeScales& scales, const InsideTest& inside,
     }
   }
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> parent(static_cast<std::size_t>(count));
-  std::iota(parent.begin(), parent.end(), 0);
   int added = 0;
   for (const auto& [d, a, v] : pairs) {
     (void)d;
     const auto ua = static_cast<std::size_t>(a), uv = static_cast<std::size_t>(v);
-    if (adj[ua].size() != 1)
+    if (pieces.degree(a) != 1)
       continue; // joined already: one join per end
-    const int ra = unionFindRoot(parent, component[ua]);
-    const int rv = unionFindRoot(parent, component[uv]);
-    if (ra == rv && !closesHole(g.nodes, adj, a, v, holeScale(scales, ua), holeScale(scales, uv),
-                                loop_factor))
+    if (pieces.samePiece(a, v) &&
+        !closesHole(g.nodes, adj, a, v, holeScale(scales, ua), holeScale(scales, uv), loop_factor))
       continue;
     if (!segmentInsideBetween(inside, g, scales, a, v))
       continue;
-    parent[static_cast<std::size_t>(std::max(ra, rv))] = std::min(ra, rv);
-    g.edges.push_back({a, v});
-    adj[ua].push_back(v);
-    adj[uv].push_back(a);
+    pieces.join(g, a, v);
     ++added;
   }
   normalizeEdges(g);

@@ -3,12 +3,12 @@
  */
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
+#include <pcl_l1skeleton/graph/piece_joins.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 
 #include <algorithm>
 #include <limits>
-#include <numeric>
 #include <set>
 #include <tuple>
 
@@ -119,14 +119,8 @@ int
 connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, double loop_factor)
 {
   std::vector<int> component;
-  const int count = connectedComponents(g, component);
-  if (count <= 1)
+  if (connectedComponents(g, component) <= 1)
     return 0;
-  std::vector<int> degree(g.nodes.size(), 0);
-  for (const Edge& e : g.edges) {
-    ++degree[static_cast<std::size_t>(e[0])];
-    ++degree[static_cast<std::size_t>(e[1])];
-  }
   double h_max = 0.0;
   for (std::size_t i = 0; i < g.nodes.size(); ++i)
     h_max = std::max(h_max, scales.h[i]);
@@ -149,26 +143,20 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
     }
   }
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> parent(static_cast<std::size_t>(count));
-  std::iota(parent.begin(), parent.end(), 0);
+  PieceJoins pieces(g);
   int added = 0;
   std::vector<std::size_t> closing; // pairs of free ends of pieces already joined
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [d, a, b] = pairs[k];
     (void)d;
-    const int ra = unionFindRoot(parent, component[static_cast<std::size_t>(a)]);
-    const int rb = unionFindRoot(parent, component[static_cast<std::size_t>(b)]);
-    if (ra == rb) {
-      if (degree[static_cast<std::size_t>(a)] == 1 && degree[static_cast<std::size_t>(b)] == 1)
+    if (pieces.samePiece(a, b)) {
+      if (pieces.degree(a) == 1 && pieces.degree(b) == 1)
         closing.push_back(k);
       continue;
     }
     if (!segmentInsideBetween(inside, g, scales, a, b))
       continue;
-    parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
-    g.edges.push_back({a, b});
-    ++degree[static_cast<std::size_t>(a)];
-    ++degree[static_cast<std::size_t>(b)];
+    pieces.join(g, a, b);
     ++added;
   }
   // A ring that tracing left in pieces is joined into one long arc above, and its last gap
@@ -176,25 +164,18 @@ connectComponents(Graph& g, const NodeScales& scales, const InsideTest& inside, 
   // free, is closed like the others when the arc around it is a hole of the shape (the
   // rule of spanningSkeleton): the path the other way round is longer than loop_factor
   // times the larger scale of the two ends, max(radius, h/2).
-  if (!closing.empty()) {
-    std::vector<std::vector<int>> adj = adjacency(g);
-    for (const std::size_t k : closing) {
-      const auto [d, a, b] = pairs[k];
-      (void)d;
-      if (degree[static_cast<std::size_t>(a)] != 1 || degree[static_cast<std::size_t>(b)] != 1)
-        continue;
-      const double bound = loop_factor * std::max(holeScale(scales, static_cast<std::size_t>(a)),
-                                                  holeScale(scales, static_cast<std::size_t>(b)));
-      if (boundedPathLength(g.nodes, adj, a, b, bound, false) <= bound ||
-          !segmentInsideBetween(inside, g, scales, a, b))
-        continue;
-      g.edges.push_back({a, b});
-      adj[static_cast<std::size_t>(a)].push_back(b);
-      adj[static_cast<std::size_t>(b)].push_back(a);
-      ++degree[static_cast<std::size_t>(a)];
-      ++degree[static_cast<std::size_t>(b)];
-      ++added;
-    }
+  for (const std::size_t k : closing) {
+    const auto [d, a, b] = pairs[k];
+    (void)d;
+    if (pieces.degree(a) != 1 || pieces.degree(b) != 1)
+      continue;
+    const double bound = loop_factor * std::max(holeScale(scales, static_cast<std::size_t>(a)),
+                                                holeScale(scales, static_cast<std::size_t>(b)));
+    if (boundedPathLength(g.nodes, pieces.adjacency(), a, b, bound, false) <= bound ||
+        !segmentInsideBetween(inside, g, scales, a, b))
+      continue;
+    pieces.join(g, a, b);
+    ++added;
   }
   normalizeEdges(g);
   return added;
