@@ -17,6 +17,7 @@
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
+#include <pcl_l1skeleton/graph/tube_tracking.h>
 #include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
 
@@ -324,6 +325,9 @@ skeletonize(const Points& q,
   // And an end may run into another branch across a stretch that the data covers but the
   // tracing left empty (a thinly scanned corner or T).
   joinEndsToBranches(g, scales, inside, kShortCycleFactor);
+  // What the straight joins could not follow, the tubes' cross-sections may: a gap along a
+  // curved tube scanned thinly (whose chord leaves the tube), or a thinly scanned corner.
+  joinEndsAlongTubes(g, scales, q, search, inside, kRecenteringScaleRatio * h0, kShortCycleFactor);
   dropSmallComponents(g, p.min_branch_size);
   g = compact(g, scales);
   report("components joined");

@@ -77,6 +77,20 @@ TEST(Loops, ACubeScannedWithEveryDefectKeepsItsFiveLoops)
   EXPECT_EQ(run.metrics.ends, 0);
 }
 
+TEST(Loops, ARingScannedThinlyOnOneSideKeepsItsLoop)
+{
+  // The non-uniform torus at this seed is scanned up to ten times thinner on one side. The
+  // contraction leaves a gap of 1.5 there, longer than the reach of a straight join, and on
+  // the arc its chord leaves the tube. The walk along the tube's cross-sections
+  // (joinEndsAlongTubes) closes it; without the walk the skeleton has no loop and two ends.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::Torus, "nonuniform", kPoints, 0);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.metrics.components, 1);
+  EXPECT_EQ(run.metrics.loops, 1);
+  EXPECT_EQ(run.metrics.ends, 0);
+  EXPECT_GT(run.metrics.coverage, 0.95);
+}
+
 std::string
 caseName(const ::testing::TestParamInfo<Case>& info)
 {
