@@ -38,11 +38,13 @@ struct TubeTrack
  * Each step predicts the next centre one tube radius ahead along the walk's direction and
  * fits the cross-section there as re-centering does (recenterNode, at the scale
  * max(min_scale, 1.5 r), with a section window of 1.25 scales, and a slab twice as thick when
- * the thin one is refused: a thinly scanned stretch). The first fit sets the tube radius r
+ * the thin one is refused: a thinly scanned stretch; for the first section, re-centering's
+ * window of 2 scales when the narrow one is refused). The first fit sets the tube radius r
  * the walk follows (the nodes' local radius only estimates it before re-centering) and may
  * lie up to r from its prediction, as the end may be off the axis. A later step is taken
  * when its fit is accepted, its centre lies within 0.75 r of the prediction, its radius
- * within a factor 2 of r, and the walk turns by at most 30 degrees; otherwise the walk stops:
+ * within a factor 2 of r, and, from the third step on (the end's own direction is poor), the
+ * walk turns by at most 30 degrees between centres; otherwise the walk stops:
  * a cap, the end of the data, or a section that another tube spoils (a junction or a corner).
  *
  * After each step, a node within the larger of r and its own radius of the new centre is
@@ -50,7 +52,7 @@ struct TubeTrack
  * nodes just behind the end). When the walk stops, the nearest node ahead of it (within 45
  * degrees) within 3 radii is reached, when the segment to it stays inside the shape
  * (InsideTest): a branch stops its sections a radius short of the tube it runs into. The walk
- * goes no farther than 4 times a's h.
+ * takes at most 64 steps, which only bounds its cost.
  * \param[in] graph the skeleton
  * \param[in] adjacency its adjacency lists
  * \param[in] scales per node the radius and the h at which it formed
