@@ -7,6 +7,7 @@
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/tube_tracking.h>
+#include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,9 +20,6 @@ namespace l1skeleton
 {
 namespace
 {
-// The scale of a cross-section fit per unit of tube radius: that of recenterSkeleton, so a
-// walk fits the sections re-centering would fit there.
-constexpr double kScalePerRadius = 1.5;
 // A fitted centre farther than this many radii from where the walk predicted it belongs to
 // something else than the tube being followed.
 constexpr double kMaxCentreOffset = 0.75;
@@ -139,7 +137,7 @@ trackTube(const Graph& g,
   double r = radii[radii.size() / 2];
   if (!(r > 0.0) || !std::isfinite(r))
     return track;
-  double scale = std::max(min_scale, kScalePerRadius * r);
+  double scale = sectionScale(min_scale, r);
 
   // The walk's guesses lie near the axis (within kMaxCentreOffset radii): a section need not
   // reach as far as re-centering's, whose nodes may be a radius off, and the less it holds
@@ -212,7 +210,7 @@ trackTube(const Graph& g,
     if (!(tube > 0.0)) {
       tube = section.radius;
       r = tube;
-      scale = std::max(min_scale, kScalePerRadius * r);
+      scale = sectionScale(min_scale, r);
     }
     d = step / length;
     p = section.position;
@@ -265,8 +263,9 @@ joinEndsAlongTubes(Graph& g,
     const double bound = std::max(knot, walked);
     return !pieces.samePiece(a, b) || boundedPathLength(g.nodes, adj, a, b, bound, false) > bound;
   };
-  // The centres as a chain of new nodes after `from`; returns the last one.
-  const auto layChain = [&](int from, int end, const Points& centres) {
+  // The centres of end's walk as a chain of new nodes after it; returns the last one.
+  const auto layChain = [&](int end, const Points& centres) {
+    int from = end;
     for (const Eigen::Vector3d& c : centres) {
       const int v = pieces.addNode(g, c, end);
       scales.radius.push_back(inside.localRadius(c));
@@ -303,7 +302,7 @@ joinEndsAlongTubes(Graph& g,
       continue;
     if (hook >= 0)
       hooks.push_back(hook);
-    pieces.join(g, layChain(a, a, t.centres), t.reached);
+    pieces.join(g, layChain(a, t.centres), t.reached);
     ++added;
   }
 
@@ -328,13 +327,13 @@ joinEndsAlongTubes(Graph& g,
     const auto& [b, tb] = open[j];
     if (!joinable(a, b, true, ta.length + tb.length + apart))
       continue;
-    const int last_b = layChain(b, b, tb.centres);
+    const int last_b = layChain(b, tb.centres);
     // The point where the lines meet, unless it is next to a tip: it would add a kink only.
     Points centres = ta.centres;
     const double r = std::max(ta.radius, tb.radius);
     if ((meet - ta.tip).norm() > 0.5 * r && (meet - tb.tip).norm() > 0.5 * r)
       centres.push_back(meet);
-    pieces.join(g, layChain(a, a, centres), last_b);
+    pieces.join(g, layChain(a, centres), last_b);
     ++added;
   }
   // The hooks go back to the node the walk reached, as long as they still end free.

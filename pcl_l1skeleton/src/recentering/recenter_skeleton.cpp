@@ -18,9 +18,6 @@ namespace l1skeleton
 {
 namespace
 {
-// The fit looks at the cross-section within search_ratio times this many local radii, so
-// that a node off-centre towards the seen side of a tube still reaches the far rim.
-constexpr double kScalePerRadius = 1.5;
 } // namespace
 
 int
@@ -55,7 +52,7 @@ recenterSkeleton(Graph& g,
     const Eigen::Vector3d tangent = g.nodes[static_cast<std::size_t>(nb[1])] - g.nodes[static_cast<std::size_t>(nb[0])];
     if (tangent.norm() <= 0.0)
       continue;
-    const double scale = std::max(min_scale, kScalePerRadius * radius[static_cast<std::size_t>(v)]);
+    const double scale = sectionScale(min_scale, radius[static_cast<std::size_t>(v)]);
     const Eigen::Vector3d& x = g.nodes[static_cast<std::size_t>(v)];
     const double window = options.search_ratio * scale;
     const bool sees_junction = std::any_of(junctions.begin(), junctions.end(), [&](const Eigen::Vector3d& j) {

@@ -7,12 +7,23 @@
 #include <pcl_l1skeleton/common/point_types.h>
 #include <pcl_l1skeleton/recentering/recentering.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace pcl
 {
 namespace l1skeleton
 {
+/** \brief The local scale of a node's cross-section fit: max(min_scale, 1.5 radius). The fit
+ *  looks within RecenteringOptions::search_ratio times this, so that a node off-centre
+ *  towards the seen side of a tube still reaches the far rim. recenterSkeleton and the walks
+ *  along tubes (trackTube) fit their sections at this scale. */
+inline double
+sectionScale(double min_scale, double radius)
+{
+  return std::max(min_scale, 1.5 * radius);
+}
+
 /** \brief Re-center every branch of a skeleton (Section 4.4): each node inside a branch
  *  (degree 2) moves to the centre of the ellipse fitted to the input points near its normal
  *  plane, when the fit is accepted; the ends are aligned with their branches
