@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/branches/branch_growth.h>
+#include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/common/sample_budget.h>
 #include <pcl_l1skeleton/common/sample_draw.h>
 #include <pcl_l1skeleton/common/sample_state.h>
@@ -26,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <pcl/console/print.h>
 
 namespace pcl
@@ -159,13 +161,7 @@ nodeQueryCell(const std::vector<double>& radius, double h0)
   for (const double x : radius)
     if (std::isfinite(x) && x > 0.0)
       r.push_back(x);
-  double cell = 2.0 * h0;
-  if (!r.empty()) {
-    const auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
-    std::nth_element(r.begin(), mid, r.end());
-    cell = std::max(cell, *mid);
-  }
-  return cell;
+  return std::max(2.0 * h0, upperMedian(std::move(r), 0.0));
 }
 } // namespace
 

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/contraction/density_weights.h>
+#include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/common/parallel.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
@@ -35,10 +36,7 @@ outlierSafeWeights(const std::vector<double>& densities, double floor_ratio)
   std::vector<double> weights(densities.size(), 1.0);
   if (densities.empty())
     return weights;
-  std::vector<double> sorted = densities;
-  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), mid, sorted.end());
-  const double ref = *mid / floor_ratio;
+  const double ref = upperMedian(densities) / floor_ratio;
   for (std::size_t j = 0; j < densities.size(); ++j) {
     const double d = densities[j];
     weights[j] = d >= ref ? 1.0 / d : d / (ref * ref);

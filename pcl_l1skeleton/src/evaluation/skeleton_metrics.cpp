@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/evaluation/segment_grid.h>
+#include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -312,13 +313,7 @@ evaluate(const CurveSkeleton& skeleton, const CurveSkeleton& truth, const Metric
     return metrics;
   }
 
-  std::vector<double> sorted_radii = truth_radii;
-  double median_radius = 0.0;
-  if (!sorted_radii.empty()) {
-    const auto middle = sorted_radii.begin() + static_cast<std::ptrdiff_t>(sorted_radii.size() / 2);
-    std::nth_element(sorted_radii.begin(), middle, sorted_radii.end());
-    median_radius = *middle;
-  }
+  const double median_radius = upperMedian(truth_radii, 0.0);
   const double total_length = metrics.skeleton_length + metrics.truth_length;
   double spacing = std::max(options.sample_spacing_ratio * median_radius, total_length / kMaxSamples);
   if (!(spacing > 0.0))
