@@ -82,3 +82,38 @@ TEST(WalkBranch, RoundAClosedLoopBackToItsStart)
 }
 
 } // namespace
+
+// A chain from an end (node 0) to a junction (node 3) with radii set by hand: the median is
+// over the degree-2 nodes within reach only, never the end's or the junction's own.
+TEST(TubeRadiusBehindEnd, MedianOfTheDegreeTwoNodesWithinReach)
+{
+  Graph g;
+  addChain(g, {0, 0, 0}, {5, 0, 0}, 6); // 0..5, one apart; node 5 becomes a junction
+  const int up = addChain(g, {5, 1, 0}, {5, 2, 0}, 2);
+  const int down = addChain(g, {5, -1, 0}, {5, -2, 0}, 2);
+  g.edges.push_back({5, up});
+  g.edges.push_back({5, down});
+  std::vector<double> radius(g.nodes.size(), 100.0); // the end, the junction, the arms
+  radius[1] = 0.3;
+  radius[2] = 0.1;
+  radius[3] = 0.2;
+  radius[4] = 0.9;
+  const auto adj = adjacency(g);
+  const BranchWalk w = walkBranch(g, adj, 0, 1);
+  using pcl::l1skeleton::tubeRadiusBehindEnd;
+  EXPECT_DOUBLE_EQ(tubeRadiusBehindEnd(w, adj, radius), 0.3);      // {0.1, 0.2, 0.3, 0.9}: upper middle
+  EXPECT_DOUBLE_EQ(tubeRadiusBehindEnd(w, adj, radius, 3.0), 0.2); // {0.3, 0.1, 0.2}
+  EXPECT_DOUBLE_EQ(tubeRadiusBehindEnd(w, adj, radius, 1.0), 0.3); // node 1 alone
+  EXPECT_DOUBLE_EQ(tubeRadiusBehindEnd(w, adj, radius, 0.5), 0.0); // none within reach
+  // A walk of the end's own neighbour only, which is the junction: no tube node at all.
+  Graph stub;
+  addChain(stub, {0, 0, 0}, {1, 0, 0}, 2);
+  const int a = addChain(stub, {1, 1, 0}, {1, 2, 0}, 2);
+  const int b = addChain(stub, {1, -1, 0}, {1, -2, 0}, 2);
+  stub.edges.push_back({1, a});
+  stub.edges.push_back({1, b});
+  const auto stub_adj = adjacency(stub);
+  EXPECT_DOUBLE_EQ(tubeRadiusBehindEnd(walkBranch(stub, stub_adj, 0, 1), stub_adj,
+                                       std::vector<double>(stub.nodes.size(), 1.0)),
+                   0.0);
+}

@@ -2,6 +2,10 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/graph/branch_walk.h>
+#include <pcl_l1skeleton/common/order_statistics.h>
+
+#include <cstddef>
+#include <utility>
 
 namespace pcl
 {
@@ -29,6 +33,21 @@ walkBranch(const Graph& g, const std::vector<std::vector<int>>& adj, int start, 
     cur = next;
   }
   return w;
+}
+
+double
+tubeRadiusBehindEnd(const BranchWalk& walk,
+                    const std::vector<std::vector<int>>& adj,
+                    const std::vector<double>& radius,
+                    double reach)
+{
+  std::vector<double> radii;
+  for (std::size_t k = 0; k < walk.nodes.size(); ++k) {
+    const auto v = static_cast<std::size_t>(walk.nodes[k]);
+    if (walk.arc[k] <= reach && adj[v].size() == 2)
+      radii.push_back(radius[v]);
+  }
+  return upperMedian(std::move(radii), 0.0);
 }
 
 } // namespace l1skeleton

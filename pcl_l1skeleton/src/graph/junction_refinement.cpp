@@ -242,20 +242,16 @@ extendTips(Graph& g, const NodeScales& scales, const Points& points, const Neigh
     const double h = scales.h[e];
     const BranchWalk w = walkBranch(g, adj, static_cast<int>(e), adj[e][0], h);
     std::vector<int> fit{static_cast<int>(e)};
-    std::vector<double> radii;
     for (std::size_t k = 0; k < w.nodes.size(); ++k)
-      if (adj[static_cast<std::size_t>(w.nodes[k])].size() == 2) {
+      if (adj[static_cast<std::size_t>(w.nodes[k])].size() == 2)
         fit.push_back(w.nodes[k]);
-        radii.push_back(scales.radius[static_cast<std::size_t>(w.nodes[k])]);
-      }
+    // The walk stops at h already: every node of it counts.
+    const double r = tubeRadiusBehindEnd(w, adj, scales.radius);
     Eigen::Vector3d c, d;
-    if (radii.empty() || !fitLine(g, fit, c, d))
+    if (!(r > 0.0) || !fitLine(g, fit, c, d))
       continue;
     if (d.dot(g.nodes[e] - c) < 0.0)
       d = -d;
-    // The tube radius from the nodes behind the tip (the tip's own sees only the cap).
-    std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
-    const double r = radii[radii.size() / 2];
     // The surface ahead of the end is continuous: follow it while consecutive points along
     // the line are closer than a quarter radius, so that isolated outliers beyond the tip
     // do not pull it out.

@@ -123,18 +123,12 @@ trackTube(const Graph& g,
   const double knot = loop_factor * holeScale(scales, ua);
   std::vector<char> own(g.nodes.size(), 0);
   own[ua] = 1;
-  std::vector<double> radii;
-  for (std::size_t k = 0; k < walk.nodes.size(); ++k) {
-    const auto v = static_cast<std::size_t>(walk.nodes[k]);
+  for (std::size_t k = 0; k < walk.nodes.size(); ++k)
     if (walk.arc[k] <= knot)
-      own[v] = 1;
-    if (walk.arc[k] <= scales.h[ua] && adj[v].size() == 2)
-      radii.push_back(scales.radius[v]);
-  }
-  if (radii.empty())
-    radii.push_back(scales.radius[ua]);
-  std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
-  double r = radii[radii.size() / 2];
+      own[static_cast<std::size_t>(walk.nodes[k])] = 1;
+  double r = tubeRadiusBehindEnd(walk, adj, scales.radius, scales.h[ua]);
+  if (r == 0.0) // no node of degree 2 within h: the end's own radius
+    r = scales.radius[ua];
   if (!(r > 0.0) || !std::isfinite(r))
     return track;
   double scale = sectionScale(min_scale, r);

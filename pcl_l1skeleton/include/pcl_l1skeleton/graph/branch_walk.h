@@ -37,5 +37,20 @@ walkBranch(const Graph& graph,
            int first,
            double max_arc = std::numeric_limits<double>::infinity());
 
+/** \brief The tube radius behind a free end: the median of the local radii of the walk's
+ *  nodes of degree 2 within arc length reach of its start. The end's own radius sees only
+ *  the cap, and a junction's sees the other tubes too, so neither is used. Tip extension and
+ *  the tube walks both set their step by it.
+ * \param[in] walk a walk from the end (walkBranch)
+ * \param[in] adjacency the graph's adjacency lists
+ * \param[in] radius local radius per node (NodeScales::radius)
+ * \param[in] reach how far behind the end the nodes count, along the branch
+ * \return the median, or 0 when no node of degree 2 lies within reach */
+double
+tubeRadiusBehindEnd(const BranchWalk& walk,
+                    const std::vector<std::vector<int>>& adjacency,
+                    const std::vector<double>& radius,
+                    double reach = std::numeric_limits<double>::infinity());
+
 } // namespace l1skeleton
 } // namespace pcl
