@@ -11,6 +11,7 @@
 #include <pcl_l1skeleton/contraction/point_levels.h>
 #include <pcl_l1skeleton/contraction/stage_radius.h>
 #include <pcl_l1skeleton/graph/branch_resampling.h>
+#include <pcl_l1skeleton/graph/cycle_support.h>
 #include <pcl_l1skeleton/graph/facing_ends.h>
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
@@ -331,6 +332,12 @@ skeletonize(const Points& q,
   extendTips(g, scales, q, search);
   dropDoubledTips(g, scales, kShortCycleFactor);
   g = compact(g, scales);
+  // The contraction may lay a chain across the gap between two tubes side by side (the
+  // coils of a helix, thinly scanned): a false loop, which the data around it cross.
+  if (cutUnsupportedCycleChains(g, scales.radius, q, search) > 0) {
+    g = compact(g, scales);
+    report("chains across the data cut");
+  }
   if (g.edges.empty()) {
     error = "the branches found were all too small to form a skeleton";
     return false;

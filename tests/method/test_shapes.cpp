@@ -91,6 +91,20 @@ TEST(Loops, ARingScannedThinlyOnOneSideKeepsItsLoop)
   EXPECT_GT(run.metrics.coverage, 0.95);
 }
 
+TEST(Loops, AHelixScannedThinlyGetsNoFalseLoop)
+{
+  // On the non-uniform helix at this seed the contraction lays a chain across the gap
+  // between two coils, where the scan is thin: a false loop. The data around that chain
+  // run along the coils, across it (cutUnsupportedCycleChains); without the cut the
+  // skeleton has 1 loop and precision 0.881.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::Helix, "nonuniform", kPoints, 0);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.metrics.components, 1);
+  EXPECT_EQ(run.metrics.loops, 0);
+  EXPECT_EQ(run.metrics.ends, 2);
+  EXPECT_GT(run.metrics.precision, 0.9);
+}
+
 std::string
 caseName(const ::testing::TestParamInfo<Case>& info)
 {

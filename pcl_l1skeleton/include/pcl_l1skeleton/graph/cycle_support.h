@@ -1,0 +1,76 @@
+/*
+ * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ */
+#pragma once
+
+#include <pcl_l1skeleton/common/neighbor_search.h>
+#include <pcl_l1skeleton/common/point_types.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace l1skeleton
+{
+/** \brief How well the data around a chain of skeleton nodes run along it. */
+struct ChainAxisSupport
+{
+  int judged = 0;             //!< probes whose window had a clear axis and enough points
+  double median_cosine = 1.0; //!< median |cos| between that axis and the chain (1 when none)
+};
+
+/** \brief Whether the input points around a chain of nodes run along the chain.
+ *
+ * Probes lie along the chain's polyline half a local radius apart (the radius interpolated
+ * between the nodes), none within a local radius of either end, where a junction's
+ * surroundings hold several tubes. At each, the principal axis of the input points within
+ * 4 local radii is compared with the chain's direction there (the chord between the points
+ * a local radius before and after). Around the skeleton of a tube that window holds a piece
+ * of the tube, longer than it is wide, whose axis is the tube's. A chain that the
+ * contraction laid across the gap between two tubes side by side (the coils of a helix) has
+ * those tubes' surfaces around it, and their axis crosses it.
+ *
+ * A probe is judged only where its window holds at least 10 points and half the median
+ * count of the chain's windows (a stretch the scanner barely saw holds a few points of the
+ * rim or outliers, whatever their axis), and where the axis is clear: the largest
+ * eigenvalue of the points' scatter at least twice the next (not a sheet, a blob or noise).
+ * \param[in] graph the skeleton
+ * \param[in] chain node indices along the chain, its two ends included
+ * \param[in] radius local radius per node (InsideTest::localRadius)
+ * \param[in] points the input points Q
+ * \param[in] search radius search over points */
+ChainAxisSupport
+chainAxisSupport(const Graph& graph,
+                 const std::vector<int>& chain,
+                 const std::vector<double>& radius,
+                 const Points& points,
+                 const NeighborSearch& search);
+
+/** \brief Cut the chains on cycles of the skeleton that the data do not run along.
+ *
+ * A chain between two nodes of degree other than 2 that lies on a cycle (its ends stay
+ * connected without it, or it returns to its junction) is cut when at least 2 of its
+ * probes are judged by chainAxisSupport and their median cosine is below 0.6 (53 degrees).
+ * Chains are cut from the worst supported on, each checked again against the graph the
+ * earlier cuts left, so that a cut never disconnects the skeleton. Closed loops without a
+ * junction are left alone. The interior nodes of a cut chain are left without edges.
+ *
+ * Measured on the 20K report's 384 cases (seeds 0-7): on the torus, the ladder and the cube
+ * wireframe, clean or with every degradation, the 832 judged chains on cycles have median
+ * cosines of 0.735 or more (95% of them above 0.978), and none is cut; on the other shapes,
+ * which have no hole, 8 of 68 judged chains on (false) loops are cut, with medians of 0.05
+ * to 0.56: chains across the non-uniform helix's coils, a figure's and a tree's limbs. The
+ * false loops whose chains lie along the data (medians up to 0.97) stay.
+ * \param[in,out] graph the skeleton
+ * \param[in] radius local radius per node
+ * \param[in] points the input points Q
+ * \param[in] search radius search over points
+ * \return the number of chains cut */
+int
+cutUnsupportedCycleChains(Graph& graph,
+                          const std::vector<double>& radius,
+                          const Points& points,
+                          const NeighborSearch& search);
+
+} // namespace l1skeleton
+} // namespace pcl
