@@ -214,6 +214,31 @@ append(Graph& a, const Graph& b)
     a.edges.push_back({e[0] + offset, e[1] + offset});
 }
 
+// Two straight chains along x (the first from x0 to x1 at y0, the second from x2 to x3 at
+// y2), uniform scales, and the walk from the first chain's last node.
+struct TwoChainWalk
+{
+  Graph g;
+  int end = -1; //!< the first chain's last node, where the walk starts
+  NodeScales scales;
+  TubeTrack track;
+};
+
+TwoChainWalk
+walkFromFirstChain(const Points& q,
+                   const pcl::l1skeleton::NeighborSearch& search,
+                   const InsideTest& inside,
+                   double x0, double x1, double y0, double x2, double x3, double y2)
+{
+  TwoChainWalk w;
+  w.g = straightChain(x0, x1, y0);
+  w.end = static_cast<int>(w.g.nodes.size()) - 1;
+  append(w.g, straightChain(x2, x3, y2));
+  w.scales = unit::uniformScales(w.g, kTube, kH);
+  w.track = trackTube(w.g, adjacency(w.g), w.scales, w.end, q, search, inside, kMinScale, kLoopFactor);
+  return w;
+}
+
 TEST(JoinEndsAlongTubes, AStemShortOfItsBarJoinsTheBar)
 {
   // A T: the bar along x at y = 0, the stem along y from the bar up to y = 1.5; the stem's
@@ -299,18 +324,14 @@ TEST(JoinEndsAlongTubes, AWalkStoppedByTheEndOfTheDataLeapsNoGap)
   unit::addTubeSurface(q, {1.25, 0.0, 0.0}, {2.25, 0.0, 0.0}, kTube, 2000, rng);
   const GridSearch search(q, 0.05);
   const InsideTest inside(search);
-  Graph g = straightChain(0.0, 0.7, 0.0);
-  const int end = static_cast<int>(g.nodes.size()) - 1;
-  append(g, straightChain(1.25, 2.25, 0.0));
-  NodeScales scales = unit::uniformScales(g, kTube, kH);
-  const auto adj = adjacency(g);
-  const TubeTrack t = trackTube(g, adj, scales, end, q, search, inside, kMinScale, kLoopFactor);
+  const TwoChainWalk w = walkFromFirstChain(q, search, inside, 0.0, 0.7, 0.0, 1.25, 2.25, 0.0);
+  const TubeTrack& t = w.track;
   EXPECT_EQ(t.reached, -1);
   ASSERT_FALSE(t.centres.empty());
   EXPECT_GT(t.centres.back().x(), 0.85); // it followed the tube to where the points end
   EXPECT_LE(t.centres.back().x(), 1.0 + 0.5 * kTube);
   // The leap it did not make: the next piece's first node is ahead within 3 radii.
-  EXPECT_LE((g.nodes[static_cast<std::size_t>(end + 1)] - t.centres.back()).norm(), 3.0 * kTube + 1e-9);
+  EXPECT_LE((w.g.nodes[static_cast<std::size_t>(w.end + 1)] - t.centres.back()).norm(), 3.0 * kTube + 1e-9);
 }
 
 TEST(JoinEndsAlongTubes, TwoWalksIntoOneCornerMeetThere)
@@ -406,12 +427,8 @@ TEST(JoinEndsAlongTubes, AWalkStopsAtTheCapAndNeverJumpsIntoATubeAlongside)
   }
   const GridSearch search(q, 0.05);
   const InsideTest inside(search);
-  Graph g = straightChain(0.0, 1.2, 0.0);
-  const int end = static_cast<int>(g.nodes.size()) - 1;
-  append(g, straightChain(0.0, 2.0, 0.3));
-  NodeScales scales = unit::uniformScales(g, kTube, kH);
-  const auto adj = adjacency(g);
-  const TubeTrack t = trackTube(g, adj, scales, end, q, search, inside, kMinScale, kLoopFactor);
+  TwoChainWalk w = walkFromFirstChain(q, search, inside, 0.0, 1.2, 0.0, 0.0, 2.0, 0.3);
+  const TubeTrack& t = w.track;
   EXPECT_EQ(t.reached, -1);
   ASSERT_FALSE(t.centres.empty());
   for (const Eigen::Vector3d& c : t.centres) {
@@ -419,9 +436,9 @@ TEST(JoinEndsAlongTubes, AWalkStopsAtTheCapAndNeverJumpsIntoATubeAlongside)
     EXPECT_LE(c.x(), 2.0 + 0.1 * kTube);  // not past the cap
   }
   EXPECT_GT(t.centres.back().x(), 1.6); // it did follow the tube
-  EXPECT_EQ(joinEndsAlongTubes(g, scales, q, search, inside, kMinScale, kLoopFactor), 0);
+  EXPECT_EQ(joinEndsAlongTubes(w.g, w.scales, q, search, inside, kMinScale, kLoopFactor), 0);
   std::vector<int> component;
-  EXPECT_EQ(connectedComponents(g, component), 2);
+  EXPECT_EQ(connectedComponents(w.g, component), 2);
 }
 
 } // namespace

@@ -16,10 +16,6 @@ namespace pcl
 {
 namespace l1skeleton
 {
-namespace
-{
-} // namespace
-
 int
 recenterSkeleton(Graph& g,
                  std::vector<double>& radius,
