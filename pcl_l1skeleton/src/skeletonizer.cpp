@@ -20,6 +20,7 @@
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
 #include <pcl_l1skeleton/graph/tube_tracking.h>
+#include <pcl_l1skeleton/graph/uncovered_tubes.h>
 #include <pcl_l1skeleton/recentering/recenter_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
 
@@ -356,9 +357,15 @@ skeletonize(const Points& q,
     recenterSkeleton(g, result.radius, q, search, kRecenteringScaleRatio * h0, RecenteringOptions{},
                      p.threads);
   result.times.recentering = seconds(t_phase);
-  result.num_branches = classifyNodes(g, result.type, result.branch);
   result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
                                              nodeQueryCell(result.radius, h0), p.threads);
+  // A tube that the contraction left without samples (sparse in a non-uniform scan) has
+  // its points assigned to no node: a straight one gets a chain of its own.
+  if (recoverUncoveredTubes(g, result.radius, result.point_to_node, q, inside, h0,
+                            kNodeSpacingRatio * h0) > 0)
+    result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
+                                               nodeQueryCell(result.radius, h0), p.threads);
+  result.num_branches = classifyNodes(g, result.type, result.branch);
   result.graph = std::move(g);
   result.times.total = seconds(t_start);
   return true;

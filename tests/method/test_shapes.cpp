@@ -105,6 +105,20 @@ TEST(Loops, AHelixScannedThinlyGetsNoFalseLoop)
   EXPECT_GT(run.metrics.precision, 0.9);
 }
 
+TEST(Loops, ACubeScannedSparselyOnOneEdgeKeepsAllItsLoops)
+{
+  // On the non-uniform cube at this seed the contraction draws no sample on one vertical
+  // edge, where the scan is thinnest: its points are assigned to no node, and
+  // recoverUncoveredTubes lays a chain along them. Without it the skeleton has 4 loops of
+  // 5 and coverage 0.899.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::CubeWireframe, "nonuniform", kPoints, 0);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.metrics.components, 1);
+  EXPECT_EQ(run.metrics.loops, 5);
+  EXPECT_GT(run.metrics.coverage, 0.95);
+  EXPECT_GT(run.metrics.precision, 0.95);
+}
+
 std::string
 caseName(const ::testing::TestParamInfo<Case>& info)
 {
