@@ -9,6 +9,7 @@
 #include <pcl_l1skeleton/evaluation/report_child.h>
 #include <pcl_l1skeleton/evaluation/report_table.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
+#include <pcl_l1skeleton/evaluation/truth_observability.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/io/atomic_file.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
@@ -330,10 +331,12 @@ syntheticWork(const Options& options,
     out = "compute() failed";
     return false;
   }
-  const evaluation::SkeletonMetrics m = evaluation::evaluate(
-      skeleton, synthetic::toCurveSkeleton(synthetic::makeShape(shape, options.seed)),
-      evaluation::MetricsOptions());
-  out = "seconds " + number(seconds) + "\ncoverage " + number(m.coverage) + "\nprecision " +
+  const pcl::CurveSkeleton truth =
+      synthetic::toCurveSkeleton(synthetic::makeShape(shape, options.seed));
+  const evaluation::SkeletonMetrics m =
+      evaluation::evaluate(skeleton, truth, evaluation::MetricsOptions());
+  out = "seconds " + number(seconds) + "\ncoverage " + number(m.coverage) + "\nunseen " +
+        number(evaluation::unseenFraction(truth, *cloud)) + "\nprecision " +
         number(m.precision) + "\ncentring_median " + number(m.centring_median) +
         "\ncentring_p95 " + number(m.centring_p95) + "\ncomponents " + number(m.components) +
         "\nloops " + number(m.loops) + "\njunctions " + number(m.junctions) + "\nends " +
@@ -621,6 +624,7 @@ main(int argc, char** argv)
       if (c.ran) {
         const auto fields = parseFields(run.output);
         c.metrics = metricsFrom(fields);
+        c.unseen = field(fields, "unseen");
         c.seconds = field(fields, "seconds");
         if (pictures.enabled && fs::exists(skeleton))
           c.picture = renderPicture(pictures, out_dir, shape + "_" + degradation, cloud, skeleton,
@@ -679,8 +683,11 @@ main(int argc, char** argv)
      << ", the library's defaults for every case. A case passes when its skeleton has one "
         "component (when the truth has one), as many loops as the truth, coverage of at least "
      << evaluation::kPassMinCoverage << " and precision of at least " << evaluation::kPassMinPrecision
-     << " (within the local tube radius of the truth). Centring is the distance to the true "
-        "centerline over the local radius. Counts read got/true.\n\n"
+     << " (within the local tube radius of the truth). Unseen is the fraction of the true "
+        "centerline with fewer than 3 scan points within 1.5 local radii: what the scan did not "
+        "see, which no skeleton made from the data covers (coverage is at most about 1 minus "
+        "it). Centring is the distance to the true centerline over the local radius. Counts "
+        "read got/true.\n\n"
      << evaluation::syntheticTableHeader();
   for (const auto& c : cases)
     md << evaluation::syntheticTableRow(c);
@@ -688,7 +695,8 @@ main(int argc, char** argv)
   for (const auto& c : cases) {
     std::string why;
     if (!evaluation::casePasses(c, &why))
-      failures += "- " + c.shape + " / " + c.degradation + ": " + why + "\n";
+      failures +=
+          "- " + c.shape + " / " + c.degradation + ": " + why + evaluation::unseenNote(c) + "\n";
   }
   if (!failures.empty())
     md << "\nWhy the failed cases failed:\n\n" << failures;

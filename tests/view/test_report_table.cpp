@@ -73,6 +73,7 @@ makeCase(std::mt19937_64& rng)
   c.metrics.truth_ends = count(rng);
   c.seconds = 10.0 * unit(rng);
   c.peak_mib = 500.0 * unit(rng);
+  c.unseen = 0.2 * unit(rng);
   return c;
 }
 
@@ -119,16 +120,17 @@ TEST(ReportTable, SyntheticRowParsesBackAndCarriesThePassRule)
     EXPECT_EQ(cell[2], pass ? "pass" : "FAIL") << row;
     // Three decimals: within half a unit of the third.
     EXPECT_NEAR(parsed(cell[3]), m.coverage, 5e-4 + 1e-12);
-    EXPECT_NEAR(parsed(cell[4]), m.precision, 5e-4 + 1e-12);
-    EXPECT_NEAR(parsed(cell[5]), m.centring_median, 5e-4 + 1e-12);
-    EXPECT_NEAR(parsed(cell[6]), m.centring_p95, 5e-4 + 1e-12);
-    EXPECT_EQ(cell[7], std::to_string(m.components) + "/" + std::to_string(m.truth_components));
-    EXPECT_EQ(cell[8], std::to_string(m.loops) + "/" + std::to_string(m.truth_loops));
-    EXPECT_EQ(cell[9], std::to_string(m.junctions) + "/" + std::to_string(m.truth_junctions));
-    EXPECT_EQ(cell[10], std::to_string(m.ends) + "/" + std::to_string(m.truth_ends));
-    EXPECT_NEAR(parsed(cell[11]), c.seconds, 5e-3 + 1e-12);
-    EXPECT_NEAR(parsed(cell[12]), c.peak_mib, 5e-2 + 1e-12);
-    EXPECT_EQ(cell[13], c.picture.empty() ? "-" : "[png](" + c.picture + ")");
+    EXPECT_NEAR(parsed(cell[4]), c.unseen, 5e-4 + 1e-12);
+    EXPECT_NEAR(parsed(cell[5]), m.precision, 5e-4 + 1e-12);
+    EXPECT_NEAR(parsed(cell[6]), m.centring_median, 5e-4 + 1e-12);
+    EXPECT_NEAR(parsed(cell[7]), m.centring_p95, 5e-4 + 1e-12);
+    EXPECT_EQ(cell[8], std::to_string(m.components) + "/" + std::to_string(m.truth_components));
+    EXPECT_EQ(cell[9], std::to_string(m.loops) + "/" + std::to_string(m.truth_loops));
+    EXPECT_EQ(cell[10], std::to_string(m.junctions) + "/" + std::to_string(m.truth_junctions));
+    EXPECT_EQ(cell[11], std::to_string(m.ends) + "/" + std::to_string(m.truth_ends));
+    EXPECT_NEAR(parsed(cell[12]), c.seconds, 5e-3 + 1e-12);
+    EXPECT_NEAR(parsed(cell[13]), c.peak_mib, 5e-2 + 1e-12);
+    EXPECT_EQ(cell[14], c.picture.empty() ? "-" : "[png](" + c.picture + ")");
   }
   EXPECT_GT(passed, 10);
   EXPECT_LT(passed, 190);
@@ -146,8 +148,9 @@ TEST(ReportTable, MissingValuesAndFailedRuns)
   // An empty skeleton has no centring.
   c.metrics.centring_median = c.metrics.centring_p95 = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> cell = cells(evaluation::syntheticTableRow(c));
-  EXPECT_EQ(cell[5], "n/a");
+  EXPECT_EQ(cell[4], "n/a"); // unseen, not measured
   EXPECT_EQ(cell[6], "n/a");
+  EXPECT_EQ(cell[7], "n/a");
 
   // A crashed run fails, whatever its metrics say, with its error as the reason.
   c.ran = false;
@@ -157,7 +160,7 @@ TEST(ReportTable, MissingValuesAndFailedRuns)
   EXPECT_EQ(why, c.error);
   cell = cells(evaluation::syntheticTableRow(c));
   EXPECT_EQ(cell[2], "FAIL");
-  for (int k = 3; k <= 11; ++k)
+  for (int k = 3; k <= 12; ++k)
     EXPECT_EQ(cell[k], "n/a") << k;
 
   evaluation::ScanCase s;
@@ -178,6 +181,19 @@ TEST(ReportTable, MissingValuesAndFailedRuns)
   cell = cells(evaluation::scanTableRow(s));
   EXPECT_EQ(cell[2], "n/a");
   EXPECT_EQ(cell[9], "n/a");
+}
+
+TEST(ReportTable, UnseenNoteOnlyWhereThePartIsMeasurable)
+{
+  SyntheticCase c;
+  EXPECT_EQ(evaluation::unseenNote(c), ""); // not measured
+  c.unseen = 0.0;
+  EXPECT_EQ(evaluation::unseenNote(c), "");
+  c.unseen = 0.004;
+  EXPECT_EQ(evaluation::unseenNote(c), "");
+  c.unseen = 0.135;
+  EXPECT_EQ(evaluation::unseenNote(c),
+            "; 0.135 of the true centerline has no scan data (coverage at most about 0.865)");
 }
 
 TEST(ReportTable, SummaryCountsAndMedian)

@@ -5,6 +5,7 @@
  * the same skeleton's graph, and bad options or output folders give their exit statuses.
  */
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
+#include <pcl_l1skeleton/evaluation/truth_observability.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 #include <pcl_l1skeleton/synthetic/degradation.h>
@@ -146,19 +147,21 @@ TEST(ReportTool, OneCaseAgreesWithTheLibrary)
   ASSERT_FALSE(report.empty());
 
   const std::vector<std::string> row = cells(lineStartingWith(report, "| y | clean |"));
-  ASSERT_EQ(row.size(), 14u);
+  ASSERT_EQ(row.size(), 15u);
   EXPECT_EQ(row[2], pass ? "pass" : "FAIL") << why;
   EXPECT_NEAR(number(row[3]), m.coverage, 5e-4 + 1e-9);
-  EXPECT_NEAR(number(row[4]), m.precision, 5e-4 + 1e-9);
-  EXPECT_NEAR(number(row[5]), m.centring_median, 5e-4 + 1e-9);
-  EXPECT_NEAR(number(row[6]), m.centring_p95, 5e-4 + 1e-9);
-  EXPECT_EQ(row[7], gotOfTrue(m.components, m.truth_components));
-  EXPECT_EQ(row[8], gotOfTrue(m.loops, m.truth_loops));
-  EXPECT_EQ(row[9], gotOfTrue(m.junctions, m.truth_junctions));
-  EXPECT_EQ(row[10], gotOfTrue(m.ends, m.truth_ends));
-  EXPECT_GT(number(row[11]), 0.0); // time s
-  EXPECT_GT(number(row[12]), 1.0); // peak MiB: at least the program itself
-  EXPECT_EQ(row[13], "-");         // --no-pictures
+  EXPECT_NEAR(number(row[4]), evaluation::unseenFraction(synthetic::toCurveSkeleton(centerline), *cloud),
+              5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[5]), m.precision, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[6]), m.centring_median, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[7]), m.centring_p95, 5e-4 + 1e-9);
+  EXPECT_EQ(row[8], gotOfTrue(m.components, m.truth_components));
+  EXPECT_EQ(row[9], gotOfTrue(m.loops, m.truth_loops));
+  EXPECT_EQ(row[10], gotOfTrue(m.junctions, m.truth_junctions));
+  EXPECT_EQ(row[11], gotOfTrue(m.ends, m.truth_ends));
+  EXPECT_GT(number(row[12]), 0.0); // time s
+  EXPECT_GT(number(row[13]), 1.0); // peak MiB: at least the program itself
+  EXPECT_EQ(row[14], "-");         // --no-pictures
 
   // The summary of a single case is that case.
   const std::string summary = lineStartingWith(report, "Passed ");

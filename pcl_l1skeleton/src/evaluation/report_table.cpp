@@ -81,9 +81,9 @@ casePasses(const SyntheticCase& c, std::string* why)
 std::string
 syntheticTableHeader()
 {
-  return header({"shape", "degradation", "result", "coverage", "precision", "centring median",
-                 "centring p95", "components", "loops", "junctions", "ends", "time s",
-                 "peak MiB", "picture"},
+  return header({"shape", "degradation", "result", "coverage", "unseen", "precision",
+                 "centring median", "centring p95", "components", "loops", "junctions", "ends",
+                 "time s", "peak MiB", "picture"},
                 3);
 }
 
@@ -94,12 +94,23 @@ syntheticTableRow(const SyntheticCase& c)
   const std::string result = casePasses(c, nullptr) ? "pass" : "FAIL";
   if (!c.ran)
     return row({c.shape, c.degradation, result, "n/a", "n/a", "n/a", "n/a", "n/a", "n/a", "n/a",
-                "n/a", "n/a", fixedDecimals(c.peak_mib, 1), link(c.picture)});
-  return row({c.shape, c.degradation, result, fixedDecimals(m.coverage, 3), fixedDecimals(m.precision, 3),
+                "n/a", "n/a", "n/a", fixedDecimals(c.peak_mib, 1), link(c.picture)});
+  return row({c.shape, c.degradation, result, fixedDecimals(m.coverage, 3),
+              fixedDecimals(c.unseen, 3), fixedDecimals(m.precision, 3),
               fixedDecimals(m.centring_median, 3), fixedDecimals(m.centring_p95, 3),
               gotOfTrue(m.components, m.truth_components), gotOfTrue(m.loops, m.truth_loops),
               gotOfTrue(m.junctions, m.truth_junctions), gotOfTrue(m.ends, m.truth_ends),
               fixedDecimals(c.seconds, 2), fixedDecimals(c.peak_mib, 1), link(c.picture)});
+}
+
+std::string
+unseenNote(const SyntheticCase& c)
+{
+  if (!(c.unseen >= 0.005))
+    return "";
+  return "; " + fixedDecimals(c.unseen, 3) +
+         " of the true centerline has no scan data (coverage at most about " +
+         fixedDecimals(1.0 - c.unseen, 3) + ")";
 }
 
 std::string

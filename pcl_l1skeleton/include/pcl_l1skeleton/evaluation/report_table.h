@@ -5,6 +5,7 @@
 
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct SyntheticCase
   bool ran = false;
   std::string error; //!< why the run failed, when !ran
   SkeletonMetrics metrics; //!< evaluate() against the true centerline, when ran
+  /** \brief unseenFraction() of the true centerline in the case's scan (NaN when not
+   *  measured): the part no skeleton made from the data can cover. */
+  double unseen = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0.0;    //!< wall time of the skeletonization
   double peak_mib = 0.0;   //!< peak resident memory of the run
   std::string picture;     //!< path of its picture relative to the report, empty for none
@@ -60,7 +64,7 @@ bool
 casePasses(const SyntheticCase& c, std::string* why);
 
 /** \brief The Markdown table header of the synthetic cases (two lines, each ending in '\n'):
- *  shape, degradation, result, coverage, precision, centring median, centring p95,
+ *  shape, degradation, result, coverage, unseen, precision, centring median, centring p95,
  *  components, loops, junctions, ends (each "got/true"), time s, peak MiB, picture. */
 std::string
 syntheticTableHeader();
@@ -70,6 +74,12 @@ syntheticTableHeader();
  *  the picture as a Markdown link, "-" when there is none. */
 std::string
 syntheticTableRow(const SyntheticCase& c);
+
+/** \brief For a case whose scan left a measurable part of the truth unseen (unseen of 0.005
+ *  or more): "; 0.135 of the true centerline has no scan data (coverage at most about
+ *  0.865)", to follow its failure reasons; empty otherwise. */
+std::string
+unseenNote(const SyntheticCase& c);
 
 /** \brief The Markdown table header of the real scans: scan, points, nodes, edges,
  *  branches, junctions, ends, loops, components, time s, peak MiB, picture. */
