@@ -4,6 +4,8 @@
  * pcl_l1_skeleton_metrics: scores of a skeleton graph against its ground-truth centerline.
  */
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
+#include <pcl_l1skeleton/evaluation/truth_observability.h>
+#include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/skeleton_io.h>
 
 #include <cerrno>
@@ -35,6 +37,10 @@ printUsage(std::ostream& out)
          "  --tolerance-factor F      tolerance = F times the local truth radius (default 1)\n"
          "  --sample-spacing-ratio R  edge sampling, R times the median truth radius\n"
          "                            (default 0.25)\n"
+         "  --cloud FILE              the scan the skeleton was made from (.pcd, .ply, .xyz,\n"
+         "                            .txt, .csv): also print unseen, the fraction of the true\n"
+         "                            centerline with fewer than 3 scan points within 1.5\n"
+         "                            local radii, which no skeleton from the data can cover\n"
          "  --json                    one JSON object on one line instead of key: value lines\n"
          "  --help                    show this help\n"
          "\n"
@@ -126,6 +132,7 @@ main(int argc, char** argv)
   std::vector<std::string> positional;
   evaluation::MetricsOptions options;
   bool json = false;
+  std::string cloud_path;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -134,6 +141,12 @@ main(int argc, char** argv)
     }
     if (arg == "--json") {
       json = true;
+      continue;
+    }
+    if (arg == "--cloud") {
+      if (i + 1 >= argc)
+        return fail(kExitBadOption, "option --cloud needs a file");
+      cloud_path = argv[++i];
       continue;
     }
     if (arg == "--tolerance-factor" || arg == "--sample-spacing-ratio") {
@@ -164,6 +177,9 @@ main(int argc, char** argv)
     return fail(kExitBadFile, "cannot read the skeleton: " + error);
   if (!pcl::l1skeleton::io::readSkeletonPLY(positional[1], truth, error))
     return fail(kExitBadFile, "cannot read the truth: " + error);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  if (!cloud_path.empty() && !pcl::l1skeleton::io::readPointCloud(cloud_path, cloud, error))
+    return fail(kExitBadFile, "cannot read the cloud: " + error);
   bool has_radius = false;
   for (const float r : truth.node_radius)
     has_radius = has_radius || (std::isfinite(r) && r > 0.0f);
@@ -175,7 +191,9 @@ main(int argc, char** argv)
   std::string reason;
   const bool pass = evaluation::passes(metrics, &reason);
 
-  const std::vector<Field> fields = fieldsOf(metrics);
+  std::vector<Field> fields = fieldsOf(metrics);
+  if (!cloud_path.empty())
+    fields.push_back({"unseen", formatDouble(evaluation::unseenFraction(truth, cloud))});
   if (json) {
     // JSON has no NaN or infinity: such values are null.
     std::string line = "{";

@@ -4,6 +4,8 @@
  * back and compared with evaluate() on the same files, and its exit statuses.
  */
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
+#include <pcl_l1skeleton/evaluation/truth_observability.h>
+#include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/skeleton_io.h>
 
 #include <gtest/gtest.h>
@@ -255,6 +257,45 @@ TEST_F(MetricsTool, JsonAndToleranceFactor)
   const evaluation::SkeletonMetrics m = expectedMetrics(skeleton, truth, options);
   EXPECT_GT(m.coverage, expectedMetrics(skeleton, truth, {}).coverage);
   expectSameValues(m, parseJson(run.out));
+}
+
+TEST_F(MetricsTool, CloudAddsTheUnseenFraction)
+{
+  const std::string folder = freshFolder("cloud");
+  std::string skeleton, truth;
+  writeFiles(folder, skeleton, truth);
+  // Points round the truth's first edge only, (0,0,0)-(5,0,0) of radius 0.8 to 1: the
+  // rest of the centerline is unseen.
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (int i = 0; i <= 500; ++i)
+    for (int k = 0; k < 8; ++k) {
+      const double phi = 2.0 * 3.14159265358979323846 * k / 8.0;
+      const auto x = static_cast<float>(0.01 * i), y = static_cast<float>(0.9 * std::cos(phi)),
+                 z = static_cast<float>(0.9 * std::sin(phi));
+      cloud.push_back(pcl::PointXYZ(x, y, z));
+    }
+  const std::string cloud_path = folder + "/scan.pcd";
+  std::string error;
+  ASSERT_TRUE(pcl::l1skeleton::io::writePointCloud(cloud_path, cloud, error)) << error;
+  const std::string files = "'" + skeleton + "' '" + truth + "'";
+  const ToolRun run = runTool(folder, files + " --cloud '" + cloud_path + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto values = parseLines(run.out);
+  ASSERT_EQ(values.count("unseen"), 1u) << run.out;
+  CurveSkeleton t;
+  pcl::PointCloud<pcl::PointXYZ> read_back;
+  ASSERT_TRUE(pcl::l1skeleton::io::readSkeletonPLY(truth, t, error)) << error;
+  ASSERT_TRUE(pcl::l1skeleton::io::readPointCloud(cloud_path, read_back, error)) << error;
+  const double expected = evaluation::unseenFraction(t, read_back);
+  EXPECT_GT(expected, 0.5); // 5 of the truth's length 27 is scanned
+  EXPECT_LT(expected, 0.9);
+  EXPECT_DOUBLE_EQ(std::strtod(values.at("unseen").c_str(), nullptr), expected);
+  // Without --cloud there is no such line; with an unreadable cloud the tool exits 1.
+  EXPECT_EQ(parseLines(runTool(folder, files).out).count("unseen"), 0u);
+  const ToolRun bad = runTool(folder, files + " --cloud '" + folder + "/none.pcd'");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("cloud"), std::string::npos) << bad.err;
+  EXPECT_EQ(runTool(folder, files + " --cloud").status, 2);
 }
 
 TEST_F(MetricsTool, UnreadableFilesExitOne)
