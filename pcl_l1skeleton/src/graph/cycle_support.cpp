@@ -3,9 +3,8 @@
  */
 #include <pcl_l1skeleton/graph/cycle_support.h>
 #include <pcl_l1skeleton/common/order_statistics.h>
+#include <pcl_l1skeleton/common/principal_axes.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -148,19 +147,10 @@ chainAxisSupport(const Graph& g,
     search.radiusSearch(x, kAxisWindow * r, idx, d2);
     Probe probe{idx.size(), false, 1.0};
     if (idx.size() >= kMinWindowPoints) {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const int i : idx)
-        mean += points[static_cast<std::size_t>(i)];
-      mean /= static_cast<double>(idx.size());
-      Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-      for (const int i : idx) {
-        const Eigen::Vector3d d = points[static_cast<std::size_t>(i)] - mean;
-        scatter += d * d.transpose();
-      }
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
-      const Eigen::Vector3d lambda = eigen.eigenvalues(); // ascending
+      const PrincipalAxes pa = principalAxes(points, idx);
+      const Eigen::Vector3d& lambda = pa.eigenvalues; // ascending
       probe.clear = lambda(2) >= kClearAxisRatio * lambda(1);
-      probe.cosine = std::abs(eigen.eigenvectors().col(2).dot(tangent.normalized()));
+      probe.cosine = std::abs(pa.axes.col(2).dot(tangent.normalized()));
     }
     probes.push_back(probe);
   }

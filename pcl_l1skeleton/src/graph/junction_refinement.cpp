@@ -2,11 +2,10 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/points_ahead.h>
+#include <pcl_l1skeleton/common/principal_axes.h>
 #include <pcl_l1skeleton/graph/branch_walk.h>
 #include <pcl_l1skeleton/graph/junction_refinement.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -36,19 +35,11 @@ fitLine(const Graph& g, const std::vector<int>& nodes, Eigen::Vector3d& centre, 
 {
   if (nodes.size() < 2)
     return false;
-  centre.setZero();
-  for (const int v : nodes)
-    centre += g.nodes[static_cast<std::size_t>(v)];
-  centre /= static_cast<double>(nodes.size());
-  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-  for (const int v : nodes) {
-    const Eigen::Vector3d d = g.nodes[static_cast<std::size_t>(v)] - centre;
-    c += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
-  if (!(eig.eigenvalues()[2] > 0.0))
+  const PrincipalAxes pa = principalAxes(g.nodes, nodes);
+  centre = pa.centroid;
+  if (!(pa.eigenvalues[2] > 0.0))
     return false;
-  dir = eig.eigenvectors().col(2).normalized();
+  dir = pa.axes.col(2).normalized();
   return true;
 }
 

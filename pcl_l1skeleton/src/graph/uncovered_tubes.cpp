@@ -3,9 +3,8 @@
  */
 #include <pcl_l1skeleton/graph/uncovered_tubes.h>
 #include <pcl_l1skeleton/common/order_statistics.h>
+#include <pcl_l1skeleton/common/principal_axes.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -44,21 +43,13 @@ describeCluster(std::vector<int> members, const Points& q)
 {
   UncoveredCluster c;
   c.points = std::move(members);
-  const auto n = static_cast<double>(c.points.size());
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const int i : c.points)
-    mean += q[static_cast<std::size_t>(i)];
-  mean /= n;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const int i : c.points) {
-    const Eigen::Vector3d d = q[static_cast<std::size_t>(i)] - mean;
-    cov += d * d.transpose();
-  }
-  cov /= n;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0.0); // ascending
+  const PrincipalAxes pa = principalAxes(q, c.points);
+  const Eigen::Vector3d& mean = pa.centroid;
+  // The covariance's eigenvalues: the scatter's over the count.
+  const Eigen::Vector3d lambda =
+      (pa.eigenvalues / static_cast<double>(c.points.size())).cwiseMax(0.0); // ascending
   c.centroid = mean;
-  c.axis = eig.eigenvectors().col(2);
+  c.axis = pa.axes.col(2);
   c.elongation = lambda(2) > 0.0 ? std::sqrt(lambda(1) / lambda(2)) : 1.0;
   c.roundness = lambda(1) > 0.0 ? std::sqrt(lambda(0) / lambda(1)) : 0.0;
   std::vector<double> rho;
