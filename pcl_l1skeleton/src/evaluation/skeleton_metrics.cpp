@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/evaluation/segment_grid.h>
+#include "truth_graph.h"
 #include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 
@@ -24,52 +25,14 @@ namespace evaluation
 {
 namespace
 {
+using detail::EdgeList;
+using detail::nodeRadii;
+using detail::position;
+using detail::structuralEdges;
+
 // Both graphs together are never sampled more finely than this many samples, so that a
 // truth with tiny (or no) radii cannot make the evaluation run for ever.
 constexpr double kMaxSamples = 1e6;
-
-using EdgeList = std::vector<std::pair<int, int>>;
-
-Eigen::Vector3d
-position(const CurveSkeleton& graph, int node)
-{
-  const pcl::PointXYZ& p = graph.nodes[static_cast<std::size_t>(node)];
-  return Eigen::Vector3d(p.x, p.y, p.z);
-}
-
-/** The edges that join two distinct existing nodes, each undirected edge once. */
-EdgeList
-structuralEdges(const CurveSkeleton& graph)
-{
-  const auto num_nodes = static_cast<std::int64_t>(graph.nodes.size());
-  EdgeList edges;
-  for (const pcl::Vertices& e : graph.edges) {
-    if (e.vertices.size() != 2)
-      continue;
-    const auto a = static_cast<std::int64_t>(e.vertices[0]);
-    const auto b = static_cast<std::int64_t>(e.vertices[1]);
-    if (a < 0 || b < 0 || a >= num_nodes || b >= num_nodes || a == b)
-      continue;
-    edges.emplace_back(static_cast<int>(std::min(a, b)), static_cast<int>(std::max(a, b)));
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  return edges;
-}
-
-/** Per node: the tube radius, 0 where unknown or invalid. */
-std::vector<double>
-nodeRadii(const CurveSkeleton& graph)
-{
-  std::vector<double> radii(graph.nodes.size(), 0.0);
-  if (graph.node_radius.size() != graph.nodes.size())
-    return radii;
-  for (std::size_t i = 0; i < radii.size(); ++i) {
-    const double r = graph.node_radius[i];
-    radii[i] = std::isfinite(r) && r > 0.0 ? r : 0.0;
-  }
-  return radii;
-}
 
 /** The edges with finite end points, as segments, with the radii at their ends. */
 struct Segments

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/evaluation/truth_observability.h>
+#include "truth_graph.h"
 
 #include <Eigen/Core>
 
@@ -77,23 +78,6 @@ private:
   std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> buckets_;
 };
 
-/** \brief The two node indices of an edge of the truth, false for an edge of any other
- *  size or to a node that does not exist (skipped). pcl::Vertices holds uint32_t before
- *  PCL 1.11 and a signed pcl::index_t after: compared as long long, either way. */
-bool
-edgeEnds(const pcl::Vertices& e, std::size_t nodes, std::size_t& a, std::size_t& b)
-{
-  if (e.vertices.size() != 2)
-    return false;
-  const auto i = static_cast<long long>(e.vertices[0]), j = static_cast<long long>(e.vertices[1]);
-  const auto n = static_cast<long long>(nodes);
-  if (i < 0 || j < 0 || i >= n || j >= n)
-    return false;
-  a = static_cast<std::size_t>(i);
-  b = static_cast<std::size_t>(j);
-  return true;
-}
-
 } // namespace
 
 double
@@ -105,20 +89,13 @@ unseenFraction(const CurveSkeleton& truth,
       options.min_points < 1 || !(options.sample_spacing_ratio > 0.0) ||
       !std::isfinite(options.sample_spacing_ratio))
     return std::numeric_limits<double>::quiet_NaN();
-  const auto node = [&truth](std::size_t i) {
-    const auto& p = truth.nodes.points[i];
-    return Eigen::Vector3d(p.x, p.y, p.z);
-  };
-  const auto radius = [&truth](std::size_t i) {
-    return i < truth.node_radius.size() ? static_cast<double>(truth.node_radius[i]) : 0.0;
-  };
+  const detail::EdgeList edges = detail::structuralEdges(truth);
+  const std::vector<double> radii = detail::nodeRadii(truth);
   double total_length = 0.0, largest_radius = 0.0;
-  std::size_t i = 0, j = 0;
-  for (const auto& e : truth.edges) {
-    if (!edgeEnds(e, truth.nodes.size(), i, j))
-      continue;
-    total_length += (node(j) - node(i)).norm();
-    largest_radius = std::max({largest_radius, radius(i), radius(j)});
+  for (const auto& [i, j] : edges) {
+    total_length += (detail::position(truth, j) - detail::position(truth, i)).norm();
+    largest_radius = std::max({largest_radius, radii[static_cast<std::size_t>(i)],
+                               radii[static_cast<std::size_t>(j)]});
   }
   if (!(total_length > 0.0) || !std::isfinite(total_length))
     return 0.0;
@@ -126,11 +103,9 @@ unseenFraction(const CurveSkeleton& truth,
     return 1.0; // a truth without radii: no ball holds a point
   const PointBuckets buckets(cloud, options.radius_factor * largest_radius);
   double unseen = 0.0;
-  for (const auto& e : truth.edges) {
-    if (!edgeEnds(e, truth.nodes.size(), i, j))
-      continue;
-    const Eigen::Vector3d a = node(i), b = node(j);
-    const double ra = radius(i), rb = radius(j);
+  for (const auto& [i, j] : edges) {
+    const Eigen::Vector3d a = detail::position(truth, i), b = detail::position(truth, j);
+    const double ra = radii[static_cast<std::size_t>(i)], rb = radii[static_cast<std::size_t>(j)];
     const double length = (b - a).norm();
     if (!(length > 0.0))
       continue;
