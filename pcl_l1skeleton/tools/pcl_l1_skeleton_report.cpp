@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -89,6 +90,9 @@ printUsage(std::ostream& out)
          "  --data DIR           real scans (.ply .pcd .xyz .txt .csv; default ../shared/data),\n"
          "                       skipped when the folder does not exist\n"
          "  --seed S             seed of the synthetic scans (default 0)\n"
+         "  --method-seed M      seed of the method's random samples (setSeed; default: the\n"
+         "                       library's, 0): another draw of the same scans, to tell a\n"
+         "                       change of the method from the spread of its draw\n"
          "  --no-pictures        write no picture\n"
          "  --viewer PATH        pcl_l1_skeleton_view (default: next to this program)\n"
          "  --commit TEXT        the commit to name in the report (default: git rev-parse)\n"
@@ -148,6 +152,7 @@ shellQuoted(const std::string& text)
 struct Options
 {
   std::uint64_t points = 20000, seed = 0;
+  std::optional<std::uint64_t> method_seed; // unset: the library's default, no setter called
   std::string out = "docs/report", data = "../shared/data", viewer, commit;
   std::vector<std::string> shapes = allShapeNames();
   std::vector<std::string> degradations = synthetic::degradationPresetNames();
@@ -169,7 +174,8 @@ parseOptions(int argc, char** argv, Options& options)
       continue;
     }
     const std::vector<std::string> valued{"--points", "--out", "--shapes", "--degradations",
-                                          "--data", "--seed", "--viewer", "--commit"};
+                                          "--data", "--seed", "--method-seed", "--viewer",
+                                          "--commit"};
     if (std::find(valued.begin(), valued.end(), arg) == valued.end())
       return fail(kExitBadOption, (arg.size() > 1 && arg[0] == '-' ? "unknown option " : "unexpected argument ") + arg);
     if (i + 1 >= argc)
@@ -185,6 +191,12 @@ parseOptions(int argc, char** argv, Options& options)
     else if (arg == "--seed") {
       if (!parseUnsigned(value, options.seed))
         return bad("a non-negative integer");
+    }
+    else if (arg == "--method-seed") {
+      std::uint64_t method_seed = 0;
+      if (!parseUnsigned(value, method_seed))
+        return bad("a non-negative integer");
+      options.method_seed = method_seed;
     }
     else if (arg == "--shapes" || arg == "--degradations") {
       const bool shapes = arg == "--shapes";
@@ -260,14 +272,18 @@ toCloud(const pcl::l1skeleton::Points& points)
   return cloud;
 }
 
-/** \brief The library with every default: no setter is called, so no case is tuned. */
+/** \brief The library with every default: no setter is called, so no case is tuned. Only
+ *  the seed of the random samples may be given (--method-seed), the same for every case. */
 bool
-skeletonize(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
+skeletonize(const Options& options,
+            const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
             pcl::CurveSkeleton& skeleton,
             double& seconds)
 {
   pcl::L1MedialSkeleton<pcl::PointXYZ> method;
   method.setInputCloud(cloud);
+  if (options.method_seed)
+    method.setSeed(*options.method_seed);
   const auto start = std::chrono::steady_clock::now();
   const bool ok = method.compute(skeleton);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -327,7 +343,7 @@ syntheticWork(const Options& options,
     return false;
   pcl::CurveSkeleton skeleton;
   double seconds = 0.0;
-  if (!skeletonize(cloud, skeleton, seconds)) {
+  if (!skeletonize(options, cloud, skeleton, seconds)) {
     out = "compute() failed";
     return false;
   }
@@ -372,7 +388,10 @@ metricsFrom(const std::map<std::string, std::string>& f)
 }
 
 bool
-scanWork(const std::string& path, const std::string& skeleton_path, std::string& out)
+scanWork(const Options& options,
+         const std::string& path,
+         const std::string& skeleton_path,
+         std::string& out)
 {
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
@@ -382,7 +401,7 @@ scanWork(const std::string& path, const std::string& skeleton_path, std::string&
   }
   pcl::CurveSkeleton skeleton;
   double seconds = 0.0;
-  if (!skeletonize(cloud, skeleton, seconds)) {
+  if (!skeletonize(options, cloud, skeleton, seconds)) {
     out = "compute() failed";
     return false;
   }
@@ -648,7 +667,7 @@ main(int argc, char** argv)
       fs::remove(skeleton, ec);
       evaluation::ChildRun run;
       s.ran = evaluation::runInChild(
-          [&](std::string& out) { return scanWork(path.string(), skeleton, out); }, run, s.error);
+          [&](std::string& out) { return scanWork(options, path.string(), skeleton, out); }, run, s.error);
       s.peak_mib = run.peak_rss_mib;
       const auto f = parseFields(run.output);
       if (s.ran) {
@@ -680,6 +699,7 @@ main(int argc, char** argv)
      << evaluation::summaryLine(evaluation::summarize(cases)) << "\n\n"
      << "## Synthetic scans\n\n"
      << options.points << " points per scan, seed " << options.seed
+     << (options.method_seed ? ", method seed " + std::to_string(*options.method_seed) : "")
      << ", the library's defaults for every case. A case passes when its skeleton has one "
         "component (when the truth has one), as many loops as the truth, coverage of at least "
      << evaluation::kPassMinCoverage << " and precision of at least " << evaluation::kPassMinPrecision

@@ -209,13 +209,63 @@ TEST(ReportTool, OneCaseAgreesWithTheLibrary)
   EXPECT_FALSE(fs::exists(out + "/pictures"));
 }
 
+TEST(ReportTool, AMethodSeedDrawsOtherSamplesOfTheSameScans)
+{
+  // The same scan (y/clean, seed 0) skeletonized here with the method's seed 7: the report
+  // with --method-seed 7 scores that skeleton, and says which seed it used.
+  const std::string folder = freshFolder("report_method_seed");
+  const std::string log = folder + "/log.txt";
+  const synthetic::Centerline centerline = synthetic::makeShape(synthetic::Shape::Y, 0);
+  synthetic::Degradation clean;
+  ASSERT_TRUE(synthetic::degradationPreset("clean", clean));
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const Eigen::Vector3d& p : synthetic::makeScan(centerline, kPoints, clean, 0))
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                   static_cast<float>(p.z())));
+  const auto metrics_with_seed = [&](std::uint64_t seed) {
+    pcl::L1MedialSkeleton<pcl::PointXYZ> method;
+    method.setInputCloud(cloud);
+    method.setSeed(seed);
+    pcl::CurveSkeleton skeleton;
+    EXPECT_TRUE(method.compute(skeleton));
+    return evaluation::evaluate(skeleton, synthetic::toCurveSkeleton(centerline),
+                                evaluation::MetricsOptions());
+  };
+  const auto report_row = [&](const std::string& extra, const std::string& name) {
+    const std::string out = folder + "/" + name;
+    EXPECT_EQ(runTool("--shapes y --degradations clean --points 3000 --no-pictures --data '" +
+                          folder + "/none' --out '" + out + "' " + extra,
+                      log),
+              0);
+    return fileLines(out + "/report.md");
+  };
+  const evaluation::SkeletonMetrics seed7 = metrics_with_seed(7), seed0 = metrics_with_seed(0);
+  // The check below needs two draws that score differently.
+  ASSERT_GT(std::abs(seed7.centring_median - seed0.centring_median), 2e-3);
+
+  const std::vector<std::string> with7 = report_row("--method-seed 7", "seed7");
+  const std::vector<std::string> row = cells(lineStartingWith(with7, "| y | clean |"));
+  ASSERT_EQ(row.size(), 15u);
+  EXPECT_NEAR(number(row[3]), seed7.coverage, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[5]), seed7.precision, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[6]), seed7.centring_median, 5e-4 + 1e-9);
+  EXPECT_NE(lineStartingWith(with7, "3000 points per scan, seed 0, method seed 7,"), "");
+
+  // Without the option the library's default draw, and no mention of a method seed.
+  const std::vector<std::string> plain = report_row("", "plain");
+  const std::vector<std::string> plain_row = cells(lineStartingWith(plain, "| y | clean |"));
+  ASSERT_EQ(plain_row.size(), 15u);
+  EXPECT_NEAR(number(plain_row[6]), seed0.centring_median, 5e-4 + 1e-9);
+  EXPECT_NE(lineStartingWith(plain, "3000 points per scan, seed 0, the library's defaults"), "");
+}
+
 TEST(ReportTool, BadOptionsAndOutputFolders)
 {
   const std::string folder = freshFolder("report_options");
   const std::string log = folder + "/log.txt";
   for (const std::string options :
        {"--shapes bogus", "--shapes y,", "--degradations fog", "--points 5", "--points x",
-        "--seed -1", "--bogus", "--out", "extra"})
+        "--seed -1", "--method-seed -1", "--method-seed x", "--bogus", "--out", "extra"})
     // The option under test comes last, so that "--out" lacks its value.
     EXPECT_EQ(runTool("--no-pictures --out '" + folder + "/never' " + options, log), 2) << options;
   EXPECT_FALSE(fs::exists(folder + "/never"));
