@@ -21,11 +21,13 @@
 #include <vtkRendererCollection.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,8 @@ printUsage(std::ostream& out)
          "                   bridge blue, removed hidden. At the end the skeleton is drawn\n"
          "                   over the last state: SKELETON.ply when given, else the one the\n"
          "                   run computed.\n"
+         "  --seed S         with --contraction: seed of the method's random samples\n"
+         "                   (setSeed; default the library's, 0), to watch another draw\n"
          "  --screenshot F   render off-screen into the PNG file F and exit, no window; with\n"
          "                   --contraction also F_stageKK.png at the end of every stage KK\n"
          "                   (00, 01, ...), F being the final state\n"
@@ -112,6 +116,7 @@ struct Options
 {
   std::string cloud_path, skeleton_path, screenshot;
   bool radius = false, contraction = false;
+  std::optional<std::uint64_t> seed; // unset: the library's default seed
   int width = 800, height = 600;
 };
 
@@ -130,6 +135,16 @@ parseOptions(int argc, char** argv, Options& options)
       options.radius = true;
     else if (arg == "--contraction")
       options.contraction = true;
+    else if (arg == "--seed") {
+      if (i + 1 >= argc)
+        return fail(kExitBadOption, "option " + arg + " needs a value");
+      const std::string value = argv[++i];
+      if (value.empty() || value.size() > 19 ||
+          value.find_first_not_of("0123456789") != std::string::npos)
+        return fail(kExitBadOption,
+                    "invalid value '" + value + "' for --seed (expected a non-negative integer)");
+      options.seed = std::stoull(value);
+    }
     else if (arg == "--screenshot" || arg == "--size") {
       if (i + 1 >= argc)
         return fail(kExitBadOption, "option " + arg + " needs a value");
@@ -155,6 +170,9 @@ parseOptions(int argc, char** argv, Options& options)
                 std::string("expected INPUT_CLOUD") +
                     (options.contraction ? " and an optional SKELETON.ply" : " and SKELETON.ply") +
                     ", got " + std::to_string(positional.size()) + " positional argument(s)");
+  if (options.seed && !options.contraction)
+    return fail(kExitBadOption, "--seed applies to --contraction only (a SKELETON.ply is drawn "
+                                "as it is)");
   options.cloud_path = positional[0];
   if (positional.size() == 2)
     options.skeleton_path = positional[1];
@@ -308,6 +326,8 @@ main(int argc, char** argv)
   if (options.contraction) {
     pcl::L1MedialSkeleton<pcl::PointXYZ> method;
     method.setInputCloud(cloud);
+    if (options.seed)
+      method.setSeed(*options.seed);
     // The observer draws (or saves) while compute() runs; an error while saving a stage
     // cannot stop the run, so the first one is kept and reported after it.
     std::string stage_error;

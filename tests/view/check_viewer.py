@@ -96,7 +96,8 @@ def main():
     status, err = run([viewer, cloud, missing, "--screenshot", shot])
     check(status == 1 and "missing.ply" in err, "missing skeleton: status %d, %r" % (status, err))
     for bad in (["--bogus"], ["--size", "800"], ["--size", "8x8"], ["--screenshot", "x.jpg"],
-                ["--screenshot"], []):
+                ["--screenshot"], ["--seed", "-1"], ["--seed", "x"], ["--seed"],
+                ["--seed", "3", "--screenshot", shot], []):
         arguments = [cloud] if bad == [] else [cloud, skeleton] + bad
         status, err = run([viewer] + arguments)
         check(status == 2, "options %r: status %d (expected 2), %r" % (bad, status, err))
@@ -182,6 +183,13 @@ def pictures(viewer, work):
         pixels, _ = histogram(final)
         check(count_near(pixels, BRANCH) > 50, "contraction.png: no green branch samples")
         check(count_shaded(pixels, JUNCTION) >= 20, "contraction.png: no junction of the skeleton")
+
+    # Another draw of the samples (--seed): another contraction, the same one every time.
+    seeded = render("seeded.png", "--contraction", "--seed", "5")
+    again = render("seeded_again.png", "--contraction", "--seed", "5")
+    if all(os.path.exists(p) for p in (seeded, again, final)):
+        check(histogram(seeded) == histogram(again), "--seed 5: two runs differ")
+        check(histogram(seeded) != histogram(final), "--seed 5: the same picture as seed 0")
 
     print("%d check(s) failed" % len(failures) if failures else "all checks passed")
     return 1 if failures else 0
