@@ -13,6 +13,7 @@
 #include <pcl_l1skeleton/evaluation/report_table.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
+#include <pcl_l1skeleton/io/text_utils.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
 #include <pcl_l1skeleton/synthetic/degradation.h>
@@ -134,12 +135,8 @@ fail(int status, const std::string& message)
 bool
 parseUnsigned(const std::string& text, std::uint64_t lo, std::uint64_t hi, std::uint64_t& value)
 {
-  if (text.empty() || text[0] < '0' || text[0] > '9')
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (errno != 0 || end != text.c_str() + text.size() || v < lo || v > hi)
+  std::uint64_t v = 0;
+  if (!pcl::l1skeleton::io::parseUnsigned(text, v) || v < lo || v > hi)
     return false;
   value = v;
   return true;

@@ -14,6 +14,7 @@
 #include <pcl_l1skeleton/io/atomic_file.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/skeleton_io.h>
+#include <pcl_l1skeleton/io/text_utils.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 #include <pcl_l1skeleton/synthetic/degradation.h>
 #include <pcl_l1skeleton/synthetic/scan.h>
@@ -114,15 +115,6 @@ fail(int status, const std::string& message)
   return status;
 }
 
-bool
-parseUnsigned(const std::string& text, std::uint64_t& value)
-{
-  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos)
-    return false;
-  value = std::strtoull(text.c_str(), nullptr, 10);
-  return true;
-}
-
 /** \brief The comma-separated items, empty ones included ("a," gives "a" and ""). */
 std::vector<std::string>
 splitList(const std::string& text)
@@ -185,16 +177,16 @@ parseOptions(int argc, char** argv, Options& options)
       return fail(kExitBadOption, "invalid value '" + value + "' for " + arg + " (expected " + expected + ")");
     };
     if (arg == "--points") {
-      if (!parseUnsigned(value, options.points) || options.points < 100 || options.points > 10000000)
+      if (!l1io::parseUnsigned(value, options.points) || options.points < 100 || options.points > 10000000)
         return bad("an integer from 100 to 10000000");
     }
     else if (arg == "--seed") {
-      if (!parseUnsigned(value, options.seed))
+      if (!l1io::parseUnsigned(value, options.seed))
         return bad("a non-negative integer");
     }
     else if (arg == "--method-seed") {
       std::uint64_t method_seed = 0;
-      if (!parseUnsigned(value, method_seed))
+      if (!l1io::parseUnsigned(value, method_seed))
         return bad("a non-negative integer");
       options.method_seed = method_seed;
     }

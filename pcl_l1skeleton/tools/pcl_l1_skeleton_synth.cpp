@@ -6,6 +6,7 @@
  */
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/skeleton_io.h>
+#include <pcl_l1skeleton/io/text_utils.h>
 #include <pcl_l1skeleton/synthetic/degradation.h>
 #include <pcl_l1skeleton/synthetic/scan.h>
 #include <pcl_l1skeleton/synthetic/shapes.h>
@@ -83,18 +84,6 @@ parseDouble(const std::string& text, double& value)
   return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
 }
 
-/** \brief Parse all of text as a non-negative integer (no sign, digits only). */
-bool
-parseUnsigned(const std::string& text, std::uint64_t& value)
-{
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  value = std::strtoull(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size();
-}
-
 int
 fail(const std::string& message)
 {
@@ -130,7 +119,7 @@ main(int argc, char** argv)
       if (arg == "--points" || arg == "--views" || arg == "--seed")
         expected = arg == "--points" ? "a positive integer" : "a non-negative integer";
       if (arg == "--points")
-        ok = parseUnsigned(value, num_points) && num_points > 0;
+        ok = pcl::l1skeleton::io::parseUnsigned(value, num_points) && num_points > 0;
       else if (arg == "--degrade")
         preset = value;
       else if (arg == "--noise")
@@ -138,11 +127,11 @@ main(int argc, char** argv)
       else if (arg == "--outliers")
         ok = has_outliers = parseDouble(value, outliers);
       else if (arg == "--views")
-        ok = has_views = parseUnsigned(value, views);
+        ok = has_views = pcl::l1skeleton::io::parseUnsigned(value, views);
       else if (arg == "--nonuniform")
         ok = has_nonuniform = parseDouble(value, nonuniform);
       else if (arg == "--seed")
-        ok = parseUnsigned(value, seed);
+        ok = pcl::l1skeleton::io::parseUnsigned(value, seed);
       else if (arg == "--truth") {
         truth_path = value;
         ok = !value.empty();

@@ -9,6 +9,7 @@
 
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/skeleton_io.h>
+#include <pcl_l1skeleton/io/text_utils.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 
 #include <pcl/console/print.h>
@@ -139,11 +140,11 @@ parseOptions(int argc, char** argv, Options& options)
       if (i + 1 >= argc)
         return fail(kExitBadOption, "option " + arg + " needs a value");
       const std::string value = argv[++i];
-      if (value.empty() || value.size() > 19 ||
-          value.find_first_not_of("0123456789") != std::string::npos)
+      std::uint64_t seed = 0;
+      if (!pcl::l1skeleton::io::parseUnsigned(value, seed))
         return fail(kExitBadOption,
                     "invalid value '" + value + "' for --seed (expected a non-negative integer)");
-      options.seed = std::stoull(value);
+      options.seed = seed;
     }
     else if (arg == "--screenshot" || arg == "--size") {
       if (i + 1 >= argc)
