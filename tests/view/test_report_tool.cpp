@@ -100,6 +100,19 @@ number(const std::string& text)
   return value;
 }
 
+/** The scan the tool makes for y/clean at scan seed 0, made here the same way, as floats. */
+pcl::PointCloud<pcl::PointXYZ>::Ptr
+yCleanScan(const synthetic::Centerline& centerline)
+{
+  synthetic::Degradation clean;
+  EXPECT_TRUE(synthetic::degradationPreset("clean", clean));
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const Eigen::Vector3d& p : synthetic::makeScan(centerline, kPoints, clean, 0))
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                   static_cast<float>(p.z())));
+  return cloud;
+}
+
 std::string
 gotOfTrue(int got, int truth)
 {
@@ -114,14 +127,8 @@ TEST(ReportTool, OneCaseAgreesWithTheLibrary)
 
   // The scan the tool makes for y/clean (seed 0), computed here the same way.
   const synthetic::Centerline centerline = synthetic::makeShape(synthetic::Shape::Y, 0);
-  synthetic::Degradation clean;
-  ASSERT_TRUE(synthetic::degradationPreset("clean", clean));
-  const pcl::l1skeleton::Points points = synthetic::makeScan(centerline, kPoints, clean, 0);
-  ASSERT_EQ(points.size(), kPoints);
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const Eigen::Vector3d& p : points)
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                   static_cast<float>(p.z())));
+  const auto cloud = yCleanScan(centerline);
+  ASSERT_EQ(cloud->size(), kPoints);
   // The same points as a real scan: a binary PLY of floats reads back bit for bit, so both
   // sections of the report must describe the same skeleton.
   fs::create_directories(data);
@@ -216,12 +223,7 @@ TEST(ReportTool, AMethodSeedDrawsOtherSamplesOfTheSameScans)
   const std::string folder = freshFolder("report_method_seed");
   const std::string log = folder + "/log.txt";
   const synthetic::Centerline centerline = synthetic::makeShape(synthetic::Shape::Y, 0);
-  synthetic::Degradation clean;
-  ASSERT_TRUE(synthetic::degradationPreset("clean", clean));
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const Eigen::Vector3d& p : synthetic::makeScan(centerline, kPoints, clean, 0))
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                   static_cast<float>(p.z())));
+  const auto cloud = yCleanScan(centerline);
   const auto metrics_with_seed = [&](std::uint64_t seed) {
     pcl::L1MedialSkeleton<pcl::PointXYZ> method;
     method.setInputCloud(cloud);

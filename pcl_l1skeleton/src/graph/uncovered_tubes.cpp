@@ -44,11 +44,10 @@ describeCluster(std::vector<int> members, const Points& q)
   UncoveredCluster c;
   c.points = std::move(members);
   const PrincipalAxes pa = principalAxes(q, c.points);
-  const Eigen::Vector3d& mean = pa.centroid;
   // The covariance's eigenvalues: the scatter's over the count.
   const Eigen::Vector3d lambda =
       (pa.eigenvalues / static_cast<double>(c.points.size())).cwiseMax(0.0); // ascending
-  c.centroid = mean;
+  c.centroid = pa.centroid;
   c.axis = pa.axes.col(2);
   c.elongation = lambda(2) > 0.0 ? std::sqrt(lambda(1) / lambda(2)) : 1.0;
   c.roundness = lambda(1) > 0.0 ? std::sqrt(lambda(0) / lambda(1)) : 0.0;
@@ -57,7 +56,7 @@ describeCluster(std::vector<int> members, const Points& q)
   c.t_min = std::numeric_limits<double>::infinity();
   c.t_max = -c.t_min;
   for (const int i : c.points) {
-    const Eigen::Vector3d d = q[static_cast<std::size_t>(i)] - mean;
+    const Eigen::Vector3d d = q[static_cast<std::size_t>(i)] - c.centroid;
     const double t = d.dot(c.axis);
     c.t_min = std::min(c.t_min, t);
     c.t_max = std::max(c.t_max, t);
