@@ -92,6 +92,12 @@ boundingBoxDiagonal(const Points& q)
   return (hi - lo).norm();
 }
 
+int
+countRemoved(const SampleState& s)
+{
+  return static_cast<int>(std::count(s.label.begin(), s.label.end(), SampleLabel::Removed));
+}
+
 // The graph of frozen samples and bridges with their links (Section 4.2).
 Graph
 assembleSampleGraph(const SampleState& s, std::vector<int>& sample_of_node)
@@ -239,8 +245,10 @@ skeletonize(const Points& q,
       if (s.isMoving(i))
         moving_positions.push_back(s.x[i]);
     const int level = levels->levelFor(moving_positions, h, kTargetNeighbors);
+    const int removed_before = countRemoved(s);
     const int iterations = contractAtRadius(levels->points(level), levels->weights(level), s, h, p,
                                             [&](int it) { notify(it, false); });
+    const int thinned = countRemoved(s) - removed_before;
     result.times.contraction += seconds(t_phase);
     result.iterations += iterations;
     t_phase = Clock::now();
@@ -249,8 +257,8 @@ skeletonize(const Points& q,
     const int nj = collapseBridgesIntoJoints(s, kJointRatio * h, h);
     const int nr = removeStraySamples(s, h, p.threads);
     PCL_DEBUG("[pcl::L1MedialSkeleton] stage %d h=%g (input level %d): %d iterations, %d "
-              "branches, %d bridges, %d joints, %d samples removed\n",
-              stage, h, level, iterations, nb, nbr, nj, nr);
+              "samples thinned, %d branches, %d bridges, %d joints, %d samples removed\n",
+              stage, h, level, iterations, thinned, nb, nbr, nj, nr);
     result.times.branches += seconds(t_phase);
     result.stages = stage + 1;
     result.h_final = h; // the loop may stop at a radius it does not run

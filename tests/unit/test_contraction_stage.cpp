@@ -8,11 +8,13 @@
 #include <pcl_l1skeleton/contraction/contraction_stage.h>
 #include <pcl_l1skeleton/contraction/contraction_step.h>
 #include <pcl_l1skeleton/contraction/directionality.h>
+#include <pcl_l1skeleton/contraction/sample_thinning.h>
 
 #include "unit/unit_test_utils.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,6 +22,7 @@ namespace
 {
 using pcl::SampleLabel;
 using pcl::l1skeleton::contractAtRadius;
+using pcl::l1skeleton::kThinningTarget;
 using pcl::l1skeleton::Parameters;
 using pcl::l1skeleton::Points;
 using pcl::l1skeleton::SampleState;
@@ -77,6 +80,17 @@ cylinderFixture(std::uint64_t seed)
   f.weights.assign(f.q.size(), 1.0 / 20.0);
   f.params.max_iterations_per_stage = 8;
   f.params.threads = 1;
+  return f;
+}
+
+// Dense enough for the thinning of crowded samples: twice kThinningTarget within h = 3 of
+// most points.
+Fixture
+crowdedCylinderFixture(std::uint64_t seed)
+{
+  Fixture f = cylinderFixture(seed);
+  f.q = noisyCylinder(6000, 1.0, 6.0, 0.02, seed);
+  f.weights.assign(f.q.size(), 1.0 / 20.0);
   return f;
 }
 
@@ -171,15 +185,19 @@ TEST(ContractionStage, CrowdedSampleNeighbourhoodsAreSubsampled)
   // 2500 samples on the cylinder: over 300 within h of each. The first iteration
   // uses them all and is Eq. (4) exactly; the second reads a subset of the samples, whose
   // repulsion and PCA must still be those of the full set, up to the estimate's noise.
+  // (Without the thinning, which would drop most of them after the first iteration.)
   Fixture f = cylinderFixture(12);
   f.params.max_iterations_per_stage = 2;
   const double h = 2.0;
   SampleState s(f.q);
   SampleState first;
-  contractAtRadius(f.q, f.weights, s, h, f.params, [&](int it) {
-    if (it == 1)
-      first = s;
-  });
+  contractAtRadius(
+      f.q, f.weights, s, h, f.params,
+      [&](int it) {
+        if (it == 1)
+          first = s;
+      },
+      false);
   ASSERT_EQ(first.size(), s.size());
   double worst = 0.0, moved = 0.0;
   for (std::size_t i = 0; i < s.size(); i += 25) {
@@ -196,6 +214,60 @@ TEST(ContractionStage, CrowdedSampleNeighbourhoodsAreSubsampled)
   // at worst, a fraction of the step itself, and it averages out over the iterations.
   EXPECT_LT(worst, 0.02 * h);
   EXPECT_LT(worst, 0.25 * moved);
+}
+
+TEST(ContractionStage, CrowdedSamplesAreThinnedAfterTheFirstIteration)
+{
+  // 6000 samples on the cylinder, over twice kThinningTarget within h of most: after the
+  // first iteration the crowd is thinned, and every survivor away from the ends still has
+  // kThinningTarget others within h (brute force). 300 samples all keep moving.
+  Fixture f = crowdedCylinderFixture(13);
+  f.params.max_iterations_per_stage = 3;
+  const double h = 3.0;
+  {
+    std::size_t crowded = 0;
+    for (std::size_t i = 0; i < f.q.size(); ++i) {
+      std::size_t others = 0;
+      for (std::size_t k = 0; k < f.q.size(); ++k)
+        others += k != i && (f.q[k] - f.q[i]).norm() <= h;
+      crowded += others >= 2 * kThinningTarget;
+    }
+    ASSERT_GT(crowded, f.q.size() / 2); // the premise: most of the crowd is to be thinned
+  }
+  SampleState s(f.q);
+  int calls = 0;
+  std::size_t moving_after_first = 0;
+  contractAtRadius(f.q, f.weights, s, h, f.params, [&](int it) {
+    ++calls;
+    if (it == 1)
+      for (std::size_t i = 0; i < s.size(); ++i)
+        moving_after_first += s.isMoving(i);
+  });
+  EXPECT_EQ(calls, 3);
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    moving += s.isMoving(i);
+  EXPECT_EQ(moving, moving_after_first); // thinned once, in the first iteration only
+  EXPECT_LT(moving, s.size() / 2);
+  EXPECT_GT(moving, s.size() / 16);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s.isMoving(i) || s.x[i].z() < 2.0 || s.x[i].z() > 4.0)
+      continue;
+    std::size_t others = 0;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      others += k != i && s.isMoving(k) && (s.x[k] - s.x[i]).norm() <= h;
+    EXPECT_GE(static_cast<double>(others), kThinningTarget) << i;
+  }
+
+  SampleState sparse(everyKth(f.q, 20));  // 300 samples
+  contractAtRadius(f.q, f.weights, sparse, h, f.params, {});
+  for (std::size_t i = 0; i < sparse.size(); ++i)
+    EXPECT_TRUE(sparse.isMoving(i)) << i;
+
+  SampleState unthinned(f.q);
+  contractAtRadius(f.q, f.weights, unthinned, h, f.params, {}, false);
+  for (std::size_t i = 0; i < unthinned.size(); ++i)
+    EXPECT_TRUE(unthinned.isMoving(i)) << i;
 }
 
 TEST(ContractionStage, FrozenAndRemovedSamplesStayPut)
@@ -276,6 +348,19 @@ TEST(ContractionStage, ResultDoesNotDependOnThreads)
     EXPECT_EQ(contractAtRadius(f.q, f.weights, many, 0.6, f.params, {}), n_one);
     EXPECT_EQ(many.x, one.x) << threads << " threads";
   }
+  // A crowd that is thinned after the first iteration: the same survivors, the same moves.
+  Fixture c = crowdedCylinderFixture(7);
+  c.params.max_iterations_per_stage = 2;
+  c.params.threads = 1;
+  SampleState crowd_one(c.q);
+  const int n_crowd = contractAtRadius(c.q, c.weights, crowd_one, 3.0, c.params, {});
+  c.params.threads = 3;
+  SampleState crowd_many(c.q);
+  EXPECT_EQ(contractAtRadius(c.q, c.weights, crowd_many, 3.0, c.params, {}), n_crowd);
+  EXPECT_EQ(crowd_many.label, crowd_one.label);
+  EXPECT_EQ(crowd_many.x, crowd_one.x);
+  EXPECT_LT(std::count(crowd_one.label.begin(), crowd_one.label.end(), SampleLabel::NonBranch),
+            static_cast<std::ptrdiff_t>(c.q.size() / 2));
   // Without density weights, and with the Gaussian attraction, too.
   f.params.attraction_weight = pcl::l1skeleton::AttractionWeight::GaussianMean;
   f.params.threads = 1;

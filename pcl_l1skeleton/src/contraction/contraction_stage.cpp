@@ -7,6 +7,7 @@
 #include <pcl_l1skeleton/contraction/directionality.h>
 #include <pcl_l1skeleton/contraction/packed_cloud.h>
 #include <pcl_l1skeleton/contraction/packed_kernels.h>
+#include <pcl_l1skeleton/contraction/sample_thinning.h>
 
 #include <limits>
 
@@ -41,7 +42,8 @@ contractAtRadius(const Points& points,
                  SampleState& samples,
                  double h,
                  const Parameters& params,
-                 const IterationCallback& on_iteration)
+                 const IterationCallback& on_iteration,
+                 bool thin_crowded_samples)
 {
   std::vector<int> moving;
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -107,10 +109,39 @@ contractAtRadius(const Points& points,
         moved[static_cast<std::size_t>(m)] = (y - x).norm();
       }
     }
+    for (std::size_t m = 0; m < moving.size(); ++m)
+      samples.x[static_cast<std::size_t>(moving[m])] = next[m];
+    // The first iteration of a stage reads every sample (stride 1), so its counts are exact:
+    // the crowded samples are dropped there, once per stage, and the rest of the stage
+    // moves the survivors only.
+    if (iteration == 1 && thin_crowded_samples) {
+      const std::vector<char> keep =
+          thinCrowdedSamples(samples, moving, sample_count, kThinningTarget);
+      std::size_t kept = 0;
+      for (std::size_t m = 0; m < moving.size(); ++m)
+        if (keep[m]) {
+          if (kept != m) { // a vector moved onto itself would be left empty
+            moving[kept] = moving[m];
+            input_runs[kept] = std::move(input_runs[m]);
+            sample_count[kept] = sample_count[m];
+            moved[kept] = moved[m];
+          }
+          ++kept;
+        }
+      moving.resize(kept);
+      input_runs.resize(kept);
+      sample_count.resize(kept);
+      moved.resize(kept);
+      next.resize(kept);
+      if (moving.empty()) {
+        if (on_iteration)
+          on_iteration(iteration);
+        break;
+      }
+    }
     double total = 0.0; // serial sums: the same result whatever the thread count
     double neighbors = 0.0;
     for (std::size_t m = 0; m < moving.size(); ++m) {
-      samples.x[static_cast<std::size_t>(moving[m])] = next[m];
       total += moved[m];
       neighbors += sample_count[m];
     }

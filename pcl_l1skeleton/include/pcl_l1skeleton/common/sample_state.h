@@ -7,6 +7,7 @@
 #include <pcl_l1skeleton/curve_skeleton.h>
 #include <pcl_l1skeleton/graph/link_graph.h>
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -25,12 +26,16 @@ struct SampleState
   /** \brief Per sample: the radius h at which it was frozen (0 while it moves). Later
    *  steps use it as the scale of the sample's neighbourhood. */
   std::vector<double> frozen_h;
+  /** \brief Per sample: it stands for this many samples of the draw (a power of two, 1 at
+   *  the start), after the thinning of crowded neighbourhoods (thinCrowdedSamples). */
+  std::vector<std::uint64_t> keep_stride;
 
   explicit SampleState(const Points& positions = {})
     : x(positions)
     , label(positions.size(), SampleLabel::NonBranch)
     , links(positions.size())
     , frozen_h(positions.size(), 0.0)
+    , keep_stride(positions.size(), 1)
   {}
 
   std::size_t
