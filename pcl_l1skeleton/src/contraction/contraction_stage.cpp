@@ -10,6 +10,7 @@
 #include <pcl_l1skeleton/contraction/sample_thinning.h>
 
 #include <limits>
+#include <utility>
 
 namespace pcl
 {
@@ -34,6 +35,21 @@ struct InputRuns
   Eigen::Vector3d anchor = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<UniformGrid::Run> runs;
 };
+
+/** The entries of v whose keep flag is set, in order (v and keep are parallel). */
+template <typename T>
+void
+keepWhere(const std::vector<char>& keep, std::vector<T>& v)
+{
+  std::size_t kept = 0;
+  for (std::size_t m = 0; m < v.size(); ++m)
+    if (keep[m]) {
+      if (kept != m) // an element moved onto itself (a neighbour list) would be left empty
+        v[kept] = std::move(v[m]);
+      ++kept;
+    }
+  v.resize(kept);
+}
 } // namespace
 
 int
@@ -117,22 +133,11 @@ contractAtRadius(const Points& points,
     if (iteration == 1 && thin_crowded_samples) {
       const std::vector<char> keep =
           thinCrowdedSamples(samples, moving, sample_count, kThinningTarget);
-      std::size_t kept = 0;
-      for (std::size_t m = 0; m < moving.size(); ++m)
-        if (keep[m]) {
-          if (kept != m) { // a vector moved onto itself would be left empty
-            moving[kept] = moving[m];
-            input_runs[kept] = std::move(input_runs[m]);
-            sample_count[kept] = sample_count[m];
-            moved[kept] = moved[m];
-          }
-          ++kept;
-        }
-      moving.resize(kept);
-      input_runs.resize(kept);
-      sample_count.resize(kept);
-      moved.resize(kept);
-      next.resize(kept);
+      keepWhere(keep, moving);
+      keepWhere(keep, input_runs);
+      keepWhere(keep, sample_count);
+      keepWhere(keep, moved);
+      next.resize(moving.size()); // refilled by every iteration
       if (moving.empty()) {
         if (on_iteration)
           on_iteration(iteration);
