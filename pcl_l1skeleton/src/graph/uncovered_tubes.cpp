@@ -4,6 +4,7 @@
 #include <pcl_l1skeleton/graph/uncovered_tubes.h>
 #include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/common/principal_axes.h>
+#include <pcl_l1skeleton/common/linked_components.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 
 #include <algorithm>
@@ -84,34 +85,27 @@ uncoveredClusters(const std::vector<int>& node_of_point, const Points& q, double
     }
   if (uncovered.size() < kMinClusterPoints || !(link > 0.0))
     return clusters;
-  // Connected components of the uncovered points, linked within link.
-  UniformGrid grid;
-  grid.build(uncovered_points, link);
-  std::vector<int> component(uncovered.size(), -1);
-  std::vector<int> stack, idx;
-  std::vector<double> d2;
-  for (std::size_t s = 0; s < uncovered.size(); ++s) {
-    if (component[s] >= 0)
+  // Connected components of the uncovered points, linked within link, in the order of
+  // their first point (a component's label is its smallest index, met first).
+  const std::vector<int> label = linkedComponents(uncovered_points, link);
+  std::vector<std::size_t> size_of(uncovered.size(), 0);
+  for (const int r : label)
+    ++size_of[static_cast<std::size_t>(r)];
+  std::vector<int> group_of(uncovered.size(), -1);
+  std::vector<std::vector<int>> members;
+  for (std::size_t k = 0; k < uncovered.size(); ++k) {
+    const auto r = static_cast<std::size_t>(label[k]);
+    if (size_of[r] < kMinClusterPoints)
       continue;
-    std::vector<int> members;
-    component[s] = static_cast<int>(s);
-    stack.assign(1, static_cast<int>(s));
-    while (!stack.empty()) {
-      const int k = stack.back();
-      stack.pop_back();
-      members.push_back(uncovered[static_cast<std::size_t>(k)]);
-      grid.radiusSearch(uncovered_points[static_cast<std::size_t>(k)], link, idx, d2);
-      for (const int m : idx)
-        if (component[static_cast<std::size_t>(m)] < 0) {
-          component[static_cast<std::size_t>(m)] = static_cast<int>(s);
-          stack.push_back(m);
-        }
+    if (group_of[r] < 0) {
+      group_of[r] = static_cast<int>(members.size());
+      members.emplace_back();
+      members.back().reserve(size_of[r]);
     }
-    if (members.size() < kMinClusterPoints)
-      continue;
-    std::sort(members.begin(), members.end());
-    clusters.push_back(describeCluster(std::move(members), q));
+    members[static_cast<std::size_t>(group_of[r])].push_back(uncovered[k]); // ascending
   }
+  for (std::vector<int>& m : members)
+    clusters.push_back(describeCluster(std::move(m), q));
   // Largest first; equal sizes in the order of their first point (the sort is stable).
   std::stable_sort(clusters.begin(), clusters.end(),
                    [](const UncoveredCluster& a, const UncoveredCluster& b) {
