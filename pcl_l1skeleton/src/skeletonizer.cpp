@@ -244,7 +244,7 @@ skeletonize(const Points& q,
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s.isMoving(i))
         moving_positions.push_back(s.x[i]);
-    const int level = levels->levelFor(moving_positions, h, kTargetNeighbors);
+    const int level = levels->levelFor(moving_positions, h, kTargetNeighbors, p.threads);
     const int removed_before = countRemoved(s);
     const int iterations = contractAtRadius(levels->points(level), levels->weights(level), s, h, p,
                                             [&](int it) { notify(it, false); });

@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/contraction/point_levels.h>
+#include <pcl_l1skeleton/common/parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,20 +52,28 @@ PointLevels::PointLevels(const Points& points,
 }
 
 int
-PointLevels::levelFor(const Points& positions, double h, double target_neighbors) const
+PointLevels::levelFor(const Points& positions, double h, double target_neighbors, int threads) const
 {
   if (positions.empty() || points_.empty())
     return 0;
-  std::vector<int> idx;
-  std::vector<double> d2;
   const std::size_t step = std::max<std::size_t>(1, positions.size() / kProbes);
-  double total = 0.0;
-  std::size_t probes = 0;
-  for (std::size_t i = 0; i < positions.size(); i += step) {
-    base_search_.radiusSearch(positions[i], h, idx, d2);
-    total += static_cast<double>(idx.size());
-    ++probes;
+  const auto probes = static_cast<std::ptrdiff_t>((positions.size() + step - 1) / step);
+  // At a late stage of a million-point scan a probe's ball holds a tenth of the input: the
+  // probes run in parallel, and their counts (integers) add up the same in any order.
+  std::vector<std::size_t> count(static_cast<std::size_t>(probes), 0);
+#pragma omp parallel num_threads(resolveThreads(threads)) if (probes > 1)
+  {
+    std::vector<int> idx;
+    std::vector<double> d2;
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = 0; k < probes; ++k) {
+      base_search_.radiusSearch(positions[static_cast<std::size_t>(k) * step], h, idx, d2);
+      count[static_cast<std::size_t>(k)] = idx.size();
+    }
   }
+  double total = 0.0;
+  for (const std::size_t c : count)
+    total += static_cast<double>(c);
   const double mean = total / static_cast<double>(probes);
   if (!(mean > target_neighbors))
     return 0;

@@ -55,9 +55,12 @@ public:
   }
 
   /** \brief The coarsest level whose neighbourhoods of radius h around the given positions
-   *  hold on average at least target_neighbors points (0 when none does). */
+   *  hold on average at least target_neighbors points (0 when none does), measured at level 0
+   *  around up to 64 of the positions, evenly spread through them.
+   *  \param[in] threads threads for the probes (0: all cores; the result does not depend on
+   *  it) */
   int
-  levelFor(const Points& positions, double h, double target_neighbors) const;
+  levelFor(const Points& positions, double h, double target_neighbors, int threads = 0) const;
 
 private:
   const Points& base_;
