@@ -9,7 +9,11 @@
 #include <pcl_l1skeleton/contraction/packed_kernels.h>
 #include <pcl_l1skeleton/contraction/sample_thinning.h>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 namespace pcl
@@ -35,6 +39,30 @@ struct InputRuns
   Eigen::Vector3d anchor = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<UniformGrid::Run> runs;
 };
+
+/** The positions in moving, ordered by the cell (of the given size) that their samples lie
+ *  in: consecutive samples then read the same input points and grid cells, which stay in
+ *  cache. Only the order of the work changes, never a sample's sums. */
+std::vector<std::size_t>
+spatialOrder(const SampleState& samples, const std::vector<int>& moving, double cell)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  for (const int i : moving)
+    lo = lo.cwiseMin(samples.x[static_cast<std::size_t>(i)]);
+  std::vector<std::array<std::int64_t, 3>> key(moving.size());
+  for (std::size_t m = 0; m < moving.size(); ++m)
+    for (int axis = 0; axis < 3; ++axis) {
+      // Clamped: a far-off sample must not overflow the key (its place matters little).
+      const double c = (samples.x[static_cast<std::size_t>(moving[m])][axis] - lo[axis]) / cell;
+      key[m][static_cast<std::size_t>(axis)] = static_cast<std::int64_t>(std::min(c, 1e15));
+    }
+  std::vector<std::size_t> order(moving.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return key[a] != key[b] ? key[a] < key[b] : a < b;
+  });
+  return order;
+}
 
 /** The entries of v whose keep flag is set, in order (v and keep are parallel). */
 template <typename T>
@@ -77,6 +105,7 @@ contractAtRadius(const Points& points,
   std::vector<double> moved(moving.size());
   PackedCloud others;
   std::vector<int> sample_count(moving.size(), 0);
+  std::vector<std::size_t> order = spatialOrder(samples, moving, h);
   std::size_t stride = 1; // every stride-th sample takes part in the sample sums
   int iteration = 0;
   while (iteration < params.max_iterations_per_stage) {
@@ -92,10 +121,11 @@ contractAtRadius(const Points& points,
     {
       std::vector<UniformGrid::Run> sample_runs, scratch_runs;
 #pragma omp for schedule(dynamic, 16)
-      for (std::ptrdiff_t m = 0; m < n; ++m) {
-        const auto i = static_cast<std::size_t>(moving[static_cast<std::size_t>(m)]);
+      for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const std::size_t m = order[static_cast<std::size_t>(k)];
+        const auto i = static_cast<std::size_t>(moving[m]);
         const Eigen::Vector3d& x = samples.x[i];
-        InputRuns& cache = input_runs[static_cast<std::size_t>(m)];
+        InputRuns& cache = input_runs[m];
         const double margin = kNeighborMargin * h;
         // A sliver of slack for the rounding of the stored coordinates.
         if (!((x - cache.anchor).norm() <= 0.99 * margin)) {
@@ -110,19 +140,19 @@ contractAtRadius(const Points& points,
         const AttractionSums a = packedAttraction(input, cache.runs, x, h, params.attraction_weight);
         Eigen::Vector3d y = x; // nothing to contract onto: the sample waits for a larger h
         // No count from an earlier iteration may steer the stride of the next one.
-        sample_count[static_cast<std::size_t>(m)] = 0;
+        sample_count[m] = 0;
         if (a.total > 0.0) {
           others.grid().radiusRuns(x, h, sample_runs);
           const SampleSums b = packedSampleSums(others, sample_runs, x, static_cast<int>(i), h);
-          sample_count[static_cast<std::size_t>(m)] = b.neighbors;
+          sample_count[m] = b.neighbors;
           // sigma_i^k of Eq. (2) at the current iterate, then Eq. (4).
           const double sigma = sigmaFromCovariance(b.covariance, h);
           y = x + a.offset / a.total;
           if (b.total > 0.0)
             y += params.mu * sigma * (b.offset / b.total);
         }
-        next[static_cast<std::size_t>(m)] = y;
-        moved[static_cast<std::size_t>(m)] = (y - x).norm();
+        next[m] = y;
+        moved[m] = (y - x).norm();
       }
     }
     for (std::size_t m = 0; m < moving.size(); ++m)
@@ -138,6 +168,7 @@ contractAtRadius(const Points& points,
       keepWhere(keep, sample_count);
       keepWhere(keep, moved);
       next.resize(moving.size()); // refilled by every iteration
+      order = spatialOrder(samples, moving, h);
       if (moving.empty()) {
         if (on_iteration)
           on_iteration(iteration);
