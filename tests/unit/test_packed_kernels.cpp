@@ -19,7 +19,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <set>
 #include <vector>
 
@@ -142,26 +141,12 @@ TEST(PackedKernels, AttractionMatchesTheReference)
 // The vector loops define their result exactly: entry m of the order below goes to lane
 // m % 8, the last lanes are padded with far entries that add 0, no FMA, and the lanes are
 // added in a fixed order. A scalar emulation of that order must give the same bits, on
-// whatever instruction set the loops were dispatched to (AVX2 or SSE2): so no vector
+// whatever instruction set the loops were dispatched to (x86-64-v4, AVX2 or SSE2): so no vector
 // width, compiler reordering or contraction can change a skeleton.
 namespace lanes
 {
 constexpr int kLanes = 8;
 constexpr float kFar = 3.0e38f;
-
-float
-inverseSqrt(float x)
-{
-  std::int32_t i;
-  std::memcpy(&i, &x, sizeof i);
-  i = 0x5f3759df - (i >> 1);
-  float y;
-  std::memcpy(&y, &i, sizeof y);
-  const float half = x * 0.5f;
-  for (int step = 0; step < 3; ++step)
-    y = y * (1.5f - half * y * y);
-  return y;
-}
 
 float
 sum(const float (&v)[kLanes])
@@ -277,7 +262,7 @@ TEST(PackedKernels, VectorLoopsGiveTheBitsOfTheirLaneOrder)
         const float d2 = dx * dx + dy * dy + dz * dz;
         float a = pcl::l1skeleton::negExp(d2 * q.k) * e.w[m];
         if (l1)
-          a = a * lanes::inverseSqrt(d2 > q.g2 ? d2 : q.g2);
+          a = a / std::sqrt(d2 > q.g2 ? d2 : q.g2);
         a = d2 <= q.h2 ? a : 0.0f;
         dx = a > 0.0f ? dx : 0.0f;
         dy = a > 0.0f ? dy : 0.0f;

@@ -20,17 +20,20 @@ namespace
 // partial sums per quantity, added in a fixed order at the end; entries that only fill a
 // lane add exactly 0. The compiler may not
 // reorder floating-point operations, so the result is the same bits whatever the vector
-// width the code runs with: two SSE2 halves, or one AVX2 register in the clone that is
-// chosen at run time on CPUs that have it. No FMA is used (the file is built with
-// -ffp-contract=off and the AVX2 clone does not enable FMA): a fused multiply-add rounds
-// differently.
+// width the code runs with: two SSE2 halves, or one AVX2 register in the clones that are
+// chosen at run time on CPUs that have AVX2 or the x86-64-v4 set (AVX-512: the same
+// 256-bit lanes, with mask registers and twice the vector registers; 3% faster on the
+// benchmark machine, while sixteen lanes in 512-bit registers were 5% slower, the rotation
+// of the runs' tails costing more than the wider arithmetic saves). No FMA is used: the
+// file is built with -ffp-contract=off, so no clone fuses a multiply and an add, which
+// would round differently.
 using V8f = float __attribute__((vector_size(32)));
 using V8i = std::int32_t __attribute__((vector_size(32)));
 constexpr std::ptrdiff_t kLanes = 8;
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
     !defined(PCL_L1SKELETON_NO_KERNEL_CLONES)
-#define PCL_L1SKELETON_KERNEL_CLONES __attribute__((target_clones("avx2", "default"), flatten))
+#define PCL_L1SKELETON_KERNEL_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"), flatten))
 #else
 #define PCL_L1SKELETON_KERNEL_CLONES
 #endif
@@ -94,19 +97,19 @@ negExp8(V8f t)
   return p * (V8f)bits; // a vector cast reinterprets the bits
 }
 
-/** 1 / sqrt(x) for x > 0 (normal), within a few units in the last place: the classic
- *  estimate and three Newton steps, in plain arithmetic so that every lane is the same
- *  bits on every instruction set. */
+/** sqrt on eight lanes. IEEE square root (and division) are correctly rounded on every
+ *  instruction set, so the lanes are the same bits everywhere; written lane by lane, the
+ *  loop compiles to one vector square root. It replaced an estimate of 1 / sqrt refined by
+ *  three Newton steps: the divider works beside the multipliers, which the estimate kept
+ *  busy (noisy 100K torus end to end: 1.50 s, against 1.57 s with the estimate, both in
+ *  the x86-64-v4 clone). */
 inline V8f
-inverseSqrt8(V8f x)
+sqrt8(V8f x)
 {
-  const V8i i = 0x5f3759df - ((V8i)x >> 1);
-  V8f y = (V8f)i;
-  const V8f half = x * 0.5f;
-  y = y * (1.5f - half * y * y);
-  y = y * (1.5f - half * y * y);
-  y = y * (1.5f - half * y * y);
-  return y;
+  V8f r;
+  for (int l = 0; l < 8; ++l)
+    r[l] = __builtin_sqrtf(x[l]);
+  return r;
 }
 
 inline float
@@ -142,7 +145,7 @@ struct AttractionLanes
     const V8f d2 = dx * dx + dy * dy + dz * dz;
     V8f a = negExp8(d2 * k) * pw;
     if (L1)
-      a = a * inverseSqrt8(d2 > g2 ? d2 : splat(g2));
+      a = a / sqrt8(d2 > g2 ? d2 : splat(g2));
     a = d2 <= h2 ? a : splat(0.0f);
     // A masked entry may be so far away that its offset overflowed: 0 * inf would poison
     // the sums.
