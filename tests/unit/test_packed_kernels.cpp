@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -149,6 +150,20 @@ constexpr int kLanes = 8;
 constexpr float kFar = 3.0e38f;
 
 float
+inverseSqrt(float x)
+{
+  std::int32_t i;
+  std::memcpy(&i, &x, sizeof i);
+  i = 0x5f3759df - (i >> 1);
+  float y;
+  std::memcpy(&y, &i, sizeof y);
+  const float half = x * 0.5f;
+  for (int step = 0; step < 3; ++step)
+    y = y * (1.5f - half * y * y);
+  return y;
+}
+
+float
 sum(const float (&v)[kLanes])
 {
   return ((v[0] + v[4]) + (v[2] + v[6])) + ((v[1] + v[5]) + (v[3] + v[7]));
@@ -262,7 +277,7 @@ TEST(PackedKernels, VectorLoopsGiveTheBitsOfTheirLaneOrder)
         const float d2 = dx * dx + dy * dy + dz * dz;
         float a = pcl::l1skeleton::negExp(d2 * q.k) * e.w[m];
         if (l1)
-          a = a / std::sqrt(d2 > q.g2 ? d2 : q.g2);
+          a = a * lanes::inverseSqrt(d2 > q.g2 ? d2 : q.g2);
         a = d2 <= q.h2 ? a : 0.0f;
         dx = a > 0.0f ? dx : 0.0f;
         dy = a > 0.0f ? dy : 0.0f;

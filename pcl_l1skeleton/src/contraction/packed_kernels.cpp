@@ -97,19 +97,22 @@ negExp8(V8f t)
   return p * (V8f)bits; // a vector cast reinterprets the bits
 }
 
-/** sqrt on eight lanes. IEEE square root (and division) are correctly rounded on every
- *  instruction set, so the lanes are the same bits everywhere; written lane by lane, the
- *  loop compiles to one vector square root. It replaced an estimate of 1 / sqrt refined by
- *  three Newton steps: the divider works beside the multipliers, which the estimate kept
- *  busy (noisy 100K torus end to end: 1.50 s, against 1.57 s with the estimate, both in
- *  the x86-64-v4 clone). */
+/** 1 / sqrt(x) for x > 0 (normal), within a few units in the last place: the classic
+ *  estimate and three Newton steps, in plain arithmetic so that every lane is the same
+ *  bits on every instruction set. (A vector square root and a division, also the same bits
+ *  everywhere, made the noisy 100K torus 4% faster, but as new last bits of every weight
+ *  they drew other skeletons, and at scan seed 0 the non-uniform helix and cube failed:
+ *  neutral over 1536 report cases, yet not the same quality case by case.) */
 inline V8f
-sqrt8(V8f x)
+inverseSqrt8(V8f x)
 {
-  V8f r;
-  for (int l = 0; l < 8; ++l)
-    r[l] = __builtin_sqrtf(x[l]);
-  return r;
+  const V8i i = 0x5f3759df - ((V8i)x >> 1);
+  V8f y = (V8f)i;
+  const V8f half = x * 0.5f;
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  return y;
 }
 
 inline float
@@ -145,7 +148,7 @@ struct AttractionLanes
     const V8f d2 = dx * dx + dy * dy + dz * dz;
     V8f a = negExp8(d2 * k) * pw;
     if (L1)
-      a = a / sqrt8(d2 > g2 ? d2 : splat(g2));
+      a = a * inverseSqrt8(d2 > g2 ? d2 : splat(g2));
     a = d2 <= h2 ? a : splat(0.0f);
     // A masked entry may be so far away that its offset overflowed: 0 * inf would poison
     // the sums.
