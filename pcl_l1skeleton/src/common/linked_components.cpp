@@ -138,33 +138,38 @@ linkedComponents(const Points& points, double link)
           sets.unite(order[s], order[t]);
   };
 
+  // The offsets to the cells after a cell (in key order) that a link can reach: visiting
+  // only those compares each pair of cells once.
+  std::vector<CellKey> offsets;
+  for (std::int64_t dx = -reach; dx <= reach; ++dx)
+    for (std::int64_t dy = -reach; dy <= reach; ++dy)
+      for (std::int64_t dz = -reach; dz <= reach; ++dz) {
+        const CellKey offset = {dx, dy, dz};
+        if (offset <= CellKey{0, 0, 0})
+          continue;
+        // The closest the two cells come, axis by axis.
+        double gap2 = 0.0;
+        for (const std::int64_t d : offset) {
+          const double g = static_cast<double>(std::max<std::int64_t>(0, std::abs(d) - 1)) * cell;
+          gap2 += g * g;
+        }
+        if (gap2 <= link2)
+          offsets.push_back(offset);
+      }
+
   for (const Cell& a : cells) {
     if (cells_are_linked)
       for (std::size_t s = a.begin + 1; s < a.end; ++s)
         sets.unite(order[a.begin], order[s]);
     else
       linkCells(a, a);
-    // The cells after this one (in key order) that a link can reach: each pair once.
-    for (std::int64_t dx = -reach; dx <= reach; ++dx)
-      for (std::int64_t dy = -reach; dy <= reach; ++dy)
-        for (std::int64_t dz = -reach; dz <= reach; ++dz) {
-          const CellKey offset = {dx, dy, dz};
-          if (offset <= CellKey{0, 0, 0})
-            continue;
-          // The closest the two cells come, axis by axis.
-          double gap2 = 0.0;
-          for (const std::int64_t d : offset) {
-            const double g = static_cast<double>(std::max<std::int64_t>(0, std::abs(d) - 1)) * cell;
-            gap2 += g * g;
-          }
-          if (gap2 > link2)
-            continue;
-          const CellKey k = {a.key[0] + dx, a.key[1] + dy, a.key[2] + dz};
-          const auto b = std::lower_bound(cells.begin(), cells.end(), k,
-                                          [](const Cell& c, const CellKey& key) { return c.key < key; });
-          if (b != cells.end() && b->key == k)
-            linkCells(a, *b);
-        }
+    for (const CellKey& d : offsets) {
+      const CellKey k = {a.key[0] + d[0], a.key[1] + d[1], a.key[2] + d[2]};
+      const auto b = std::lower_bound(cells.begin(), cells.end(), k,
+                                      [](const Cell& c, const CellKey& key) { return c.key < key; });
+      if (b != cells.end() && b->key == k)
+        linkCells(a, *b);
+    }
   }
   for (const int i : order)
     label[static_cast<std::size_t>(i)] = sets.find(i);

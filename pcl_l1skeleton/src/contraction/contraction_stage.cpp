@@ -52,9 +52,10 @@ spatialOrder(const SampleState& samples, const std::vector<int>& moving, double 
   std::vector<std::array<std::int64_t, 3>> key(moving.size());
   for (std::size_t m = 0; m < moving.size(); ++m)
     for (int axis = 0; axis < 3; ++axis) {
-      // Clamped: a far-off sample must not overflow the key (its place matters little).
+      // Clamped: a far-off sample must not overflow the key (its place matters little),
+      // and a non-finite one goes first.
       const double c = (samples.x[static_cast<std::size_t>(moving[m])][axis] - lo[axis]) / cell;
-      key[m][static_cast<std::size_t>(axis)] = static_cast<std::int64_t>(std::min(c, 1e15));
+      key[m][static_cast<std::size_t>(axis)] = c >= 0.0 ? static_cast<std::int64_t>(std::min(c, 1e15)) : 0;
     }
   std::vector<std::size_t> order(moving.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

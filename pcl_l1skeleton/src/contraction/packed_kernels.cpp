@@ -33,7 +33,12 @@ constexpr std::ptrdiff_t kLanes = 8;
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && \
     !defined(PCL_L1SKELETON_NO_KERNEL_CLONES)
-#define PCL_L1SKELETON_KERNEL_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"), flatten))
+#if __GNUC__ >= 11 // the first GCC that names the x86-64-v4 level
+#define PCL_L1SKELETON_KERNEL_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "avx2", "default"), flatten))
+#else
+#define PCL_L1SKELETON_KERNEL_CLONES __attribute__((target_clones("avx2", "default"), flatten))
+#endif
 #else
 #define PCL_L1SKELETON_KERNEL_CLONES
 #endif
