@@ -43,6 +43,7 @@ TEST(GridSearch, RadiusAndKnnMatchBruteForce)
             search.radiusSearch(query, r, si, sd);
             brute.radiusSearch(query, r, bi, bd);
             ASSERT_EQ(asSortedSet(si, sd), asSortedSet(bi, bd)) << "n " << n << " radius " << r;
+            ASSERT_EQ(search.radiusCount(query, r), bi.size()) << "n " << n << " radius " << r;
           }
           for (const int k : {1, 4, 17, static_cast<int>(n) + 1}) {
             search.nearestKSearch(query, k, si, sd);

@@ -42,6 +42,7 @@ expectRadiusMatches(const UniformGrid& grid, const Points& points, const Points&
       ASSERT_EQ(gi.size(), gd.size());
       ASSERT_EQ(asSortedSet(gi, gd), asSortedSet(bi, bd))
           << "query (" << q.transpose() << ") radius " << r;
+      ASSERT_EQ(grid.radiusCount(q, r), bi.size()) << "query (" << q.transpose() << ") radius " << r;
     }
 }
 
@@ -135,6 +136,44 @@ TEST(UniformGrid, HugeSpreadWithTinyCellStaysCorrect)
   const Points queries = queriesAround(points, -1.0, 1.0, 15, rng);
   expectRadiusMatches(grid, points, queries, {0.0, 1e-3, 0.5, 3.0});
   expectKnnMatches(grid, points, queries, {1, 4, 31, 32}, rng);
+}
+
+TEST(UniformGrid, RadiusCountTakesWholeCellsOnlyWhereAllTheirPointsCount)
+{
+  // A lattice of spacing 1/8 on the cell boundaries of cells 1/8 and 1/4 (all exact in
+  // binary), queried at lattice points with radii a whole number of spacings: many points
+  // lie exactly at the radius, on the faces of the cells that are counted whole.
+  Points lattice;
+  for (int i = 0; i < 17; ++i)
+    for (int j = 0; j < 17; ++j)
+      for (int k = 0; k < 17; ++k)
+        lattice.emplace_back(0.125 * i, 0.125 * j, 0.125 * k);
+  Random rng(21);
+  Points queries;
+  for (int q = 0; q < 12; ++q)
+    queries.push_back(lattice[rng.index(lattice.size())]);
+  for (const double cell : {0.125, 0.25, 0.1}) {
+    UniformGrid grid;
+    grid.build(lattice, cell);
+    expectRadiusMatches(grid, lattice, queries, {0.125, 0.25, 0.5, 0.625, 1.0, 1.5});
+  }
+  // Far from the origin, where the rounding of a point's cell is largest against the cell,
+  // and with radii of many cells, so that most of a ball is counted whole.
+  for (const std::uint64_t seed : {22u, 23u}) {
+    Points far = unit::boxCloud(4000, 0.0, 1.0, seed);
+    for (auto& p : far)
+      p += Eigen::Vector3d(3.0e6, -7.5e5, 1.0e6);
+    Random qrng(seed);
+    Points around;
+    for (int q = 0; q < 10; ++q)
+      around.push_back(far[qrng.index(far.size())]);
+    UniformGrid grid;
+    grid.build(far, 0.05);
+    expectRadiusMatches(grid, far, around, {0.05, 0.2, 0.45});
+    UniformGrid view; // no sorted copy: whole cells are counted through the index the same
+    view.buildView(far, 0.05, false);
+    expectRadiusMatches(view, far, around, {0.2, 0.45});
+  }
 }
 
 TEST(UniformGrid, TiesAreBrokenByIndex)

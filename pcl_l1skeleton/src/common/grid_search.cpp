@@ -28,11 +28,8 @@ GridSearch::level(int k) const
   return *grids_[static_cast<std::size_t>(k)];
 }
 
-void
-GridSearch::radiusSearch(const Eigen::Vector3d& query,
-                         double radius,
-                         std::vector<int>& indices,
-                         std::vector<double>& sqr_distances) const
+int
+GridSearch::levelForRadius(double radius) const
 {
   // The cell nearest above radius / 4: a query then reads at most 9 x 9 rows of cells and
   // about 3.3 times the volume of its ball (rows are contiguous in memory).
@@ -41,7 +38,22 @@ GridSearch::radiusSearch(const Eigen::Vector3d& query,
     k = static_cast<int>(std::ceil(std::log2(radius / (4.0 * base_cell_))));
   if (!(k >= 0))
     k = 0;
-  level(std::min(k, kLevels - 1)).radiusSearch(query, radius, indices, sqr_distances);
+  return std::min(k, kLevels - 1);
+}
+
+void
+GridSearch::radiusSearch(const Eigen::Vector3d& query,
+                         double radius,
+                         std::vector<int>& indices,
+                         std::vector<double>& sqr_distances) const
+{
+  level(levelForRadius(radius)).radiusSearch(query, radius, indices, sqr_distances);
+}
+
+std::size_t
+GridSearch::radiusCount(const Eigen::Vector3d& query, double radius) const
+{
+  return level(levelForRadius(radius)).radiusCount(query, radius);
 }
 
 void

@@ -186,7 +186,7 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
       const std::int64_t iy = (key / dims_[0]) % dims_[1];
       const std::int64_t iz = key / (dims_[0] * dims_[1]);
       if (ix >= lo[0] && ix <= hi[0] && iy >= lo[1] && iy <= hi[1] && iz >= lo[2] && iz <= hi[2])
-        visitRange(key_start_[c], key_start_[c + 1]);
+        visitRange(key_start_[c], key_start_[c + 1], Row{ix, ix, iy, iz});
     }
     return;
   }
@@ -217,22 +217,26 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
           hi[0], static_cast<std::int64_t>(std::floor((qx + half) / cell_)));
       if (x0 > x1)
         continue;
-      std::uint32_t begin, end;
-      if (!hashed_) {
-        begin = cell_start_[static_cast<std::size_t>(cellKey(x0, y, z))];
-        end = cell_start_[static_cast<std::size_t>(cellKey(x1, y, z)) + 1];
-      }
-      else {
-        // The cells of one x-row are consecutive keys: find the occupied ones by bisection.
-        const auto first = std::lower_bound(keys_.begin(), keys_.end(), cellKey(x0, y, z));
-        const auto last = std::upper_bound(first, keys_.end(), cellKey(x1, y, z));
-        begin = key_start_[static_cast<std::size_t>(first - keys_.begin())];
-        end = key_start_[static_cast<std::size_t>(last - keys_.begin())];
-      }
-      if (begin < end)
-        visitRange(begin, end);
+      const auto range = rowRange(x0, x1, y, z);
+      if (range.first < range.second)
+        visitRange(range.first, range.second, Row{x0, x1, y, z});
     }
   }
+}
+
+std::pair<std::uint32_t, std::uint32_t>
+UniformGrid::rowRange(std::int64_t x0, std::int64_t x1, std::int64_t y, std::int64_t z) const
+{
+  if (x0 > x1)
+    return {0, 0};
+  if (!hashed_)
+    return {cell_start_[static_cast<std::size_t>(cellKey(x0, y, z))],
+            cell_start_[static_cast<std::size_t>(cellKey(x1, y, z)) + 1]};
+  // The cells of one x-row are consecutive keys: find the occupied ones by bisection.
+  const auto first = std::lower_bound(keys_.begin(), keys_.end(), cellKey(x0, y, z));
+  const auto last = std::upper_bound(first, keys_.end(), cellKey(x1, y, z));
+  return {key_start_[static_cast<std::size_t>(first - keys_.begin())],
+          key_start_[static_cast<std::size_t>(last - keys_.begin())]};
 }
 
 void
@@ -243,7 +247,7 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
 {
   const double r2 = radius * radius;
   const auto scan = [&](auto&& point) {
-    forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
+    forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end, const Row&) {
       for (std::uint32_t s = begin; s < end; ++s) {
         const double d2 = (point(s) - query).squaredNorm();
         if (d2 <= r2) {
@@ -265,7 +269,7 @@ void
 UniformGrid::radiusRuns(const Eigen::Vector3d& query, double radius, std::vector<Run>& runs) const
 {
   runs.clear();
-  forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end) {
+  forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end, const Row&) {
     if (!runs.empty() && runs.back()[1] == begin)
       runs.back()[1] = end; // adjacent rows of a small grid: one longer run
     else
@@ -283,6 +287,68 @@ UniformGrid::radiusSearch(const Eigen::Vector3d& query,
   sqr_distances.clear();
   if (pts_)
     visitCells(query, radius, indices, sqr_distances);
+}
+
+std::size_t
+UniformGrid::radiusCount(const Eigen::Vector3d& query, double radius) const
+{
+  if (!pts_)
+    return 0;
+  const double r2 = radius * radius;
+  // A cell counts whole only when all of it lies well inside the ball: its faces pushed out
+  // by slack (more than the rounding that put a point in its cell) and the ball shrunk by a
+  // relative 1e-7 (more than the rounding of a point's squared distance), so that every
+  // point of it is one radiusSearch() finds. The rest are tested one by one.
+  const double magnitude = std::max({origin_.cwiseAbs().maxCoeff(), query.cwiseAbs().maxCoeff(),
+                                     (origin_ + cell_ * Eigen::Vector3d(static_cast<double>(dims_[0]),
+                                                                        static_cast<double>(dims_[1]),
+                                                                        static_cast<double>(dims_[2])))
+                                         .cwiseAbs()
+                                         .maxCoeff()});
+  const double slack = 1e-9 * cell_ + 16.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  const double inner = radius * (1.0 - 1e-7) - 2.0 * slack;
+  // Squared distance from the query to the far face of the slab of cells [c, c+1).
+  const auto far2 = [&](int axis, std::int64_t c) {
+    const double q = query[axis] - origin_[axis];
+    const double g = std::max(std::abs(q - (static_cast<double>(c) * cell_ - slack)),
+                              std::abs(static_cast<double>(c + 1) * cell_ + slack - q));
+    return g * g;
+  };
+  const auto count = [&](auto&& point) {
+    std::size_t found = 0;
+    const auto test = [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t s = begin; s < end; ++s)
+        found += (point(s) - query).squaredNorm() <= r2 ? 1 : 0;
+    };
+    forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end, const Row& row) {
+      const double f = far2(1, row.y) + far2(2, row.z);
+      if (!(inner > 0.0) || !(f < inner * inner)) {
+        test(begin, end);
+        return;
+      }
+      // The cells of the row whose x-extent (pushed out by slack) lies within the chord.
+      const double half = std::sqrt(inner * inner - f);
+      const double qx = query[0] - origin_[0];
+      const std::int64_t i0 = std::max<std::int64_t>(
+          row.x0, static_cast<std::int64_t>(std::ceil((qx - half + slack) / cell_)));
+      const std::int64_t i1 = std::min<std::int64_t>(
+          row.x1, static_cast<std::int64_t>(std::floor((qx + half - slack) / cell_)) - 1);
+      if (i0 > i1) {
+        test(begin, end);
+        return;
+      }
+      const auto whole = rowRange(i0, i1, row.y, row.z);
+      test(begin, whole.first);
+      found += whole.second - whole.first;
+      test(whole.second, end);
+    });
+    return found;
+  };
+  if (sorted_points_.size() == sorted_.size())
+    return count([&](std::uint32_t s) -> const Eigen::Vector3d& { return sorted_points_[s]; });
+  return count([&](std::uint32_t s) -> const Eigen::Vector3d& {
+    return (*pts_)[static_cast<std::size_t>(sorted_[s])];
+  });
 }
 
 void

@@ -59,18 +59,12 @@ PointLevels::levelFor(const Points& positions, double h, double target_neighbors
   const std::size_t step = std::max<std::size_t>(1, positions.size() / kProbes);
   const auto probes = static_cast<std::ptrdiff_t>((positions.size() + step - 1) / step);
   // At a late stage of a million-point scan a probe's ball holds a tenth of the input: the
-  // probes run in parallel, and their counts (integers) add up the same in any order.
+  // probes are counted (a grid counts the cells wholly inside without reading their points)
+  // in parallel, and the counts (integers) add up the same in any order.
   std::vector<std::size_t> count(static_cast<std::size_t>(probes), 0);
-#pragma omp parallel num_threads(resolveThreads(threads)) if (probes > 1)
-  {
-    std::vector<int> idx;
-    std::vector<double> d2;
-#pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t k = 0; k < probes; ++k) {
-      base_search_.radiusSearch(positions[static_cast<std::size_t>(k) * step], h, idx, d2);
-      count[static_cast<std::size_t>(k)] = idx.size();
-    }
-  }
+#pragma omp parallel for num_threads(resolveThreads(threads)) schedule(dynamic, 1) if (probes > 1)
+  for (std::ptrdiff_t k = 0; k < probes; ++k)
+    count[static_cast<std::size_t>(k)] = base_search_.radiusCount(positions[static_cast<std::size_t>(k) * step], h);
   double total = 0.0;
   for (const std::size_t c : count)
     total += static_cast<double>(c);

@@ -39,6 +39,9 @@ public:
                std::vector<int>& indices,
                std::vector<double>& sqr_distances) const override;
 
+  std::size_t
+  radiusCount(const Eigen::Vector3d& query, double radius) const override;
+
   void
   nearestKSearch(const Eigen::Vector3d& query,
                  int k,
@@ -56,6 +59,10 @@ private:
 
   const UniformGrid&
   level(int k) const;
+
+  /** The level that answers a query of the given radius. */
+  int
+  levelForRadius(double radius) const;
 
   const Points& points_;
   double base_cell_;

@@ -34,6 +34,19 @@ public:
                std::vector<int>& indices,
                std::vector<double>& sqr_distances) const = 0;
 
+  /** \brief The number of points radiusSearch() finds, which a search may count without
+   *  listing them (the default lists them).
+   * \param[in] query the query position
+   * \param[in] radius the search radius (> 0) */
+  virtual std::size_t
+  radiusCount(const Eigen::Vector3d& query, double radius) const
+  {
+    std::vector<int> indices;
+    std::vector<double> sqr_distances;
+    radiusSearch(query, radius, indices, sqr_distances);
+    return indices.size();
+  }
+
   /** \brief The k nearest points to query, nearest first (fewer when the set is smaller).
    * \param[in] query the query position
    * \param[in] k how many neighbours

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pcl
@@ -65,6 +66,11 @@ public:
                std::vector<int>& indices,
                std::vector<double>& sqr_distances) const override;
 
+  /** \brief radiusSearch()'s count, without listing the points: the cells wholly inside
+   *  the ball are counted from the index, and only the points of the others are tested. */
+  std::size_t
+  radiusCount(const Eigen::Vector3d& query, double radius) const override;
+
   std::size_t
   size() const override
   {
@@ -116,9 +122,20 @@ private:
   std::int64_t
   cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const;
 
+  /** The cells of one visit of forEachRun(): cells x0..x1 of the x-row (y, z). */
+  struct Row
+  {
+    std::int64_t x0, x1, y, z;
+  };
+
+  /** Calls visit(begin, end, row) for the runs of sortedIndices() that meet the ball. */
   template <typename Visit>
   void
   forEachRun(const Eigen::Vector3d& query, double radius, Visit&& visit) const;
+
+  /** The positions in sortedIndices() of the points of cells x0..x1 of the x-row (y, z). */
+  std::pair<std::uint32_t, std::uint32_t>
+  rowRange(std::int64_t x0, std::int64_t x1, std::int64_t y, std::int64_t z) const;
 
   void
   visitCells(const Eigen::Vector3d& query,
