@@ -157,6 +157,18 @@ UniformGrid::gatherSortedPoints()
     sorted_points_[s] = (*pts_)[static_cast<std::size_t>(sorted_[s])];
 }
 
+template <typename Use>
+auto
+UniformGrid::withSortedPoints(Use&& use) const
+{
+  if (sorted_points_.size() == sorted_.size())
+    return use([&](std::uint32_t s) -> const Eigen::Vector3d& { return sorted_points_[s]; });
+  // no sorted copy: through the index
+  return use([&](std::uint32_t s) -> const Eigen::Vector3d& {
+    return (*pts_)[static_cast<std::size_t>(sorted_[s])];
+  });
+}
+
 template <typename Visit>
 void
 UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& visitRange) const
@@ -257,12 +269,7 @@ UniformGrid::visitCells(const Eigen::Vector3d& query,
       }
     });
   };
-  if (sorted_points_.size() == sorted_.size())
-    scan([&](std::uint32_t s) -> const Eigen::Vector3d& { return sorted_points_[s]; });
-  else // no sorted copy: through the index
-    scan([&](std::uint32_t s) -> const Eigen::Vector3d& {
-      return (*pts_)[static_cast<std::size_t>(sorted_[s])];
-    });
+  withSortedPoints(scan);
 }
 
 void
@@ -344,11 +351,7 @@ UniformGrid::radiusCount(const Eigen::Vector3d& query, double radius) const
     });
     return found;
   };
-  if (sorted_points_.size() == sorted_.size())
-    return count([&](std::uint32_t s) -> const Eigen::Vector3d& { return sorted_points_[s]; });
-  return count([&](std::uint32_t s) -> const Eigen::Vector3d& {
-    return (*pts_)[static_cast<std::size_t>(sorted_[s])];
-  });
+  return withSortedPoints(count);
 }
 
 void

@@ -133,6 +133,12 @@ private:
   void
   forEachRun(const Eigen::Vector3d& query, double radius, Visit&& visit) const;
 
+  /** Calls use(point) with point(s) the coordinates of sortedIndices()[s]: from the sorted
+   *  copy when there is one, else through the index. */
+  template <typename Use>
+  auto
+  withSortedPoints(Use&& use) const;
+
   /** The positions in sortedIndices() of the points of cells x0..x1 of the x-row (y, z). */
   std::pair<std::uint32_t, std::uint32_t>
   rowRange(std::int64_t x0, std::int64_t x1, std::int64_t y, std::int64_t z) const;
