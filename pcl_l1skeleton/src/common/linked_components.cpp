@@ -2,6 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/common/linked_components.h>
+#include <pcl_l1skeleton/common/union_find.h>
 
 #include <algorithm>
 #include <array>
@@ -36,13 +37,7 @@ public:
   int
   find(int a)
   {
-    while (parent_[static_cast<std::size_t>(a)] != a) {
-      // Path halving: every other node on the way up points to its grandparent.
-      const int up = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
-      parent_[static_cast<std::size_t>(a)] = up;
-      a = up;
-    }
-    return a;
+    return unionFindRoot(parent_, a);
   }
 
   void

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <pcl_l1skeleton/common/point_types.h>
+#include <pcl_l1skeleton/common/union_find.h>
 #include <pcl_l1skeleton/curve_skeleton.h>
 
 #include <vector>
@@ -25,19 +26,6 @@ adjacency(const Graph& graph);
  * \return the number of components (0 for an empty graph) */
 int
 connectedComponents(const Graph& graph, std::vector<int>& component);
-
-/** \brief Root of a in a union-find forest (parent[r] == r at a root), halving the path on
- *  the way. */
-inline int
-unionFindRoot(std::vector<int>& parent, int a)
-{
-  while (parent[static_cast<std::size_t>(a)] != a) {
-    int& up = parent[static_cast<std::size_t>(a)];
-    up = parent[static_cast<std::size_t>(up)];
-    a = up;
-  }
-  return a;
-}
 
 /** \brief Independent loops (cycle rank) E - V + C. */
 int
