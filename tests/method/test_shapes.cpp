@@ -64,6 +64,19 @@ TEST(Centring, ThinArmsOfANoisyScanAreReCentred)
   EXPECT_LT(run.metrics.centring_median, 0.08);
 }
 
+TEST(Centring, TubesScannedFromOneSideAreReCentred)
+{
+  // One view: the contraction leaves the nodes by the seen surface, where the points about
+  // them give a fraction of the tube's radius, and at that scale every section's centre was
+  // too far to take (centring median 0.83 of the radius on the torus, 0.79 on the Y). The
+  // sections' circles measure the tubes, and the fits at their scale take the centres.
+  for (const Shape shape : {Shape::Torus, Shape::Y}) {
+    const l1test::Run run = l1test::skeletonizeShape(shape, "missing", kPoints, 0);
+    ASSERT_TRUE(run.ok);
+    EXPECT_LT(run.metrics.centring_median, 0.2) << l1test::syn::shapeName(shape);
+  }
+}
+
 TEST(Loops, ACubeScannedWithEveryDefectKeepsItsFiveLoops)
 {
   // At this seed one edge's branch stops about 0.45 short of the branch it

@@ -667,6 +667,53 @@ TEST(RecenterSkeleton, AThinRodsSectionsFollowItsRadiusNotALargerFloor)
   EXPECT_LT(rod.medianAxisDistance(), 0.2);
 }
 
+TEST(Recentering, ARefusedFitStillReportsTheRadiusOfItsSection)
+{
+  // A node 0.9 r off the axis of a tube seen from one side, fitted at a scale of 0.6 r: the
+  // circle is right, but its centre is farther than the scale lets a node move, so the fit
+  // is refused; section_radius still measures the tube. No section: 0.
+  const double r = 0.2;
+  const Tube tube(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 1.0, 0.0), r, r);
+  const Points cloud = sampleTube(tube, 2.0 * r, -0.5 * kPi, 0.5 * kPi, 3000, 0.0, 67);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.9 * r * tube.e1;
+  const RecenteredNode refused = pcl::l1skeleton::recenterNode(x, tube.axis, 0.6 * r, cloud, search);
+  EXPECT_FALSE(refused.moved);
+  EXPECT_EQ(refused.position, x);
+  EXPECT_NEAR(refused.section_radius, r, 0.02 * r);
+  const RecenteredNode taken = pcl::l1skeleton::recenterNode(x, tube.axis, 1.5 * r, cloud, search);
+  EXPECT_TRUE(taken.moved);
+  EXPECT_NEAR(taken.section_radius, r, 0.02 * r);
+  const RecenteredNode empty =
+      pcl::l1skeleton::recenterNode(x + 10.0 * tube.e2, tube.axis, 0.6 * r, cloud, search);
+  EXPECT_EQ(empty.section_radius, 0.0);
+}
+
+TEST(RecenterSkeleton, ANodeOnTheSeenSideIsFittedAgainAtTheScaleOfItsSection)
+{
+  // A tube seen from one side, its branch laid 0.9 r off the axis on the seen side, with the
+  // radius the contraction measures there (0.2 r, far below the tube's): at that scale (the
+  // floor, 0.6 r) every centre is too far to take. The circle of each section gives the
+  // tube's radius, and the fit at its scale takes the centre.
+  const double r = 0.2;
+  const Tube tube(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), r, r);
+  const Points cloud = sampleTube(tube, 15.0 * r, -0.5 * kPi, 0.5 * kPi, 12000, 0.01 * r, 71);
+  const BruteForceSearch search(cloud);
+  pcl::l1skeleton::Graph g;
+  for (int k = 0; k <= 20; ++k)
+    g.nodes.push_back(Eigen::Vector3d(-2.0 + 0.2 * k, 0.0, 0.0) + 0.9 * r * tube.e1);
+  for (int k = 0; k < 20; ++k)
+    g.edges.push_back({k, k + 1});
+  std::vector<double> radius(g.nodes.size(), 0.2 * r);
+  const int moved =
+      pcl::l1skeleton::recenterSkeleton(g, radius, cloud, search, 0.6 * r, RecenteringOptions{}, 1);
+  EXPECT_EQ(moved, 19); // every interior node
+  for (int v = 1; v < 20; ++v) {
+    EXPECT_LT(tube.axisDistance(g.nodes[static_cast<std::size_t>(v)]), 0.05 * r) << "node " << v;
+    EXPECT_NEAR(radius[static_cast<std::size_t>(v)], r, 0.05 * r) << "node " << v;
+  }
+}
+
 TEST(RecenterSkeleton, NoLooseFitWhereASectionsWindowHoldsAJunction)
 {
   // A noisy tube (noise a quarter of its radius: only the loose fit of a noisy tube takes

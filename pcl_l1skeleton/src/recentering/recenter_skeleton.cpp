@@ -48,14 +48,30 @@ recenterSkeleton(Graph& g,
     const Eigen::Vector3d tangent = g.nodes[static_cast<std::size_t>(nb[1])] - g.nodes[static_cast<std::size_t>(nb[0])];
     if (tangent.norm() <= 0.0)
       continue;
-    const double scale = sectionScale(min_scale, radius[static_cast<std::size_t>(v)]);
     const Eigen::Vector3d& x = g.nodes[static_cast<std::size_t>(v)];
-    const double window = options.search_ratio * scale;
-    const bool sees_junction = std::any_of(junctions.begin(), junctions.end(), [&](const Eigen::Vector3d& j) {
-      return (j - x).squaredNorm() <= window * window;
-    });
-    fitted[static_cast<std::size_t>(v)] =
-        recenterNode(x, tangent.normalized(), scale, points, search, sees_junction ? near_junction : options);
+    const auto fitAt = [&](double scale) {
+      const double window = options.search_ratio * scale;
+      const bool sees_junction = std::any_of(junctions.begin(), junctions.end(), [&](const Eigen::Vector3d& j) {
+        return (j - x).squaredNorm() <= window * window;
+      });
+      return recenterNode(x, tangent.normalized(), scale, points, search, sees_junction ? near_junction : options);
+    };
+    const double scale = sectionScale(min_scale, radius[static_cast<std::size_t>(v)]);
+    RecenteredNode fit = fitAt(scale);
+    // On a tube scanned from one side the contraction leaves x near the seen surface, and
+    // the points about it give a radius far below the tube's: the section's circle is then
+    // right but lies farther from x than that scale lets a centre move (a one-view 20K torus:
+    // every node refused, 0.83 radii off). The circle, found within the window, measures
+    // the tube: fit once more at its scale, under the same tests.
+    if (!fit.moved && fit.section_radius > 0.0 && fit.section_radius <= options.search_ratio * scale) {
+      const double wider = sectionScale(min_scale, fit.section_radius);
+      if (wider > scale) {
+        RecenteredNode again = fitAt(wider);
+        if (again.moved)
+          fit = again;
+      }
+    }
+    fitted[static_cast<std::size_t>(v)] = fit;
     tried[static_cast<std::size_t>(v)] = 1;
   }
   int moved = 0;

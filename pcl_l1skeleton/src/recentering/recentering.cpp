@@ -168,6 +168,7 @@ recenterNode(const Eigen::Vector3d& x,
   Eigen::Vector2d center;
   double radius = 0.0;
   if (enough && fitCircle(section, center, radius)) {
+    node.section_radius = radius;
     Ellipse2D circle;
     circle.center = center;
     circle.a = circle.b = radius;

@@ -32,7 +32,11 @@ sectionScale(double min_scale, double radius)
  *  defined by one branch. A node whose cross-section window holds a junction is fitted
  *  without the loose fit of a noisy tube (RecenteringOptions::max_noisy_rms_ratio): its
  *  section cuts the other branches' tubes too, and a circle round two of them can fit as
- *  loosely as a noisy tube.
+ *  loosely as a noisy tube. A node whose fits are all refused is fitted once more, under the
+ *  same tests, at the scale of its section's circle (RecenteredNode::section_radius) when
+ *  that scale is larger and the circle lies within the first window: on a tube scanned from
+ *  one side the contraction leaves the node by the seen surface, radius[v] is a fraction of
+ *  the tube's, and the centre lies farther from the node than that scale lets it move.
  * \param[in,out] graph the skeleton (positions change, topology does not)
  * \param[in,out] radius per node thickness: replaced by sqrt(a b) of accepted fits
  * \param[in] points input points

@@ -101,6 +101,11 @@ struct RecenteredNode
   /** \brief True when a fit was accepted and position is its centre; false when position
    *  is x itself. */
   bool moved = false;
+  /** \brief Radius of the circle fitted to the whole cross-section, whether it was accepted
+   *  or not (0 when no circle was fitted). Where the contraction's radius of a node is too
+   *  small for its fits (a tube scanned from one side), this is the caller's clue to fit
+   *  again at a larger scale. */
+  double section_radius = 0.0;
 };
 
 /** \brief Re-center one skeleton node by fitting an ellipse to the cross-section of the input
