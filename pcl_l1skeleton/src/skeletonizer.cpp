@@ -365,6 +365,12 @@ skeletonize(const Points& q,
     recenterSkeleton(g, result.radius, q, search, kRecenteringScaleRatio * h0, RecenteringOptions{},
                      p.threads);
   result.times.recentering = seconds(t_phase);
+  // Pieces still apart on either side of a stretch the scanner did not see: with their ends
+  // now on the axes, they may face each other where before their off-centre ends did not
+  // (the one-view helix of the report, where a coil hides part of the one behind it). The
+  // scale is h0, every node's smallest, so a join reaches no farther than the first ones.
+  if (p.recentering)
+    joinFacingPieces(g, result.radius, h0, kNodeSpacingRatio * h0);
   result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
                                              nodeQueryCell(result.radius, h0), p.threads);
   // A tube that the contraction left without samples (sparse in a non-uniform scan) has

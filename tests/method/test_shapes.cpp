@@ -77,6 +77,20 @@ TEST(Centring, TubesScannedFromOneSideAreReCentred)
   }
 }
 
+TEST(Components, AHelixWithAStretchHiddenFromTheScannerIsOnePiece)
+{
+  // One view of the helix at this seed misses a stretch of a coil behind the one in front:
+  // the skeleton comes out in two pieces whose ends, off-centre by the seen surface, did
+  // not face each other. Re-centred, they do, and joinFacingPieces joins them; without it
+  // the skeleton has two components and four ends.
+  const l1test::Run run = l1test::skeletonizeShape(Shape::Helix, "missing", kPoints, 1);
+  ASSERT_TRUE(run.ok);
+  EXPECT_EQ(run.metrics.components, 1);
+  EXPECT_EQ(run.metrics.ends, 2);
+  EXPECT_EQ(run.metrics.loops, 0);
+  EXPECT_GT(run.metrics.coverage, 0.95);
+}
+
 TEST(Loops, ACubeScannedWithEveryDefectKeepsItsFiveLoops)
 {
   // At this seed one edge's branch stops about 0.45 short of the branch it

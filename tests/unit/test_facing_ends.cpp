@@ -27,6 +27,7 @@ using pcl::l1skeleton::freeEndDirection;
 using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::independentLoops;
 using pcl::l1skeleton::joinFacingEnds;
+using pcl::l1skeleton::joinFacingPieces;
 using pcl::l1skeleton::dropDoubledTips;
 using pcl::l1skeleton::nodeDegrees;
 using pcl::l1skeleton::NodeScales;
@@ -290,6 +291,62 @@ addBranch(Graph& g, int from, const std::vector<Eigen::Vector3d>& points)
     previous = v;
   }
   return first;
+}
+
+TEST(JoinFacingPieces, AGapIsLaidWithNodesAtTheSpacing)
+{
+  // The pieces of PiecesOnEitherSideOfAGap, radii 0.1 and 0.2, at the scale h = 0.3: the
+  // gap of 0.4 gets 3 nodes 0.1 apart (spacing 0.12), their radius interpolated.
+  Graph g;
+  addChain(g, {0, 0, 0}, {1, 0, 0}, 11);
+  addChain(g, {1.4, 0, 0}, {2.4, 0, 0}, 11);
+  std::vector<double> radius(11, 0.1);
+  radius.resize(22, 0.2);
+  const std::size_t edges = g.edges.size();
+  EXPECT_EQ(joinFacingPieces(g, radius, 0.3, 0.12), 1);
+  EXPECT_EQ(components(g), 1);
+  EXPECT_EQ(independentLoops(g), 0);
+  ASSERT_EQ(g.nodes.size(), 25u);
+  ASSERT_EQ(radius.size(), 25u);
+  EXPECT_EQ(g.edges.size(), edges + 4);
+  for (int k = 0; k < 3; ++k) {
+    const auto v = static_cast<std::size_t>(22 + k);
+    EXPECT_NEAR((g.nodes[v] - Eigen::Vector3d(1.1 + 0.1 * k, 0, 0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(radius[v], 0.125 + 0.025 * k, 1e-12);
+  }
+  EXPECT_TRUE(hasEdge(g, 10, 22));
+  EXPECT_TRUE(hasEdge(g, 22, 23));
+  EXPECT_TRUE(hasEdge(g, 23, 24));
+  EXPECT_TRUE(hasEdge(g, 24, 11));
+  for (const int degree : nodeDegrees(g))
+    EXPECT_LE(degree, 2);
+}
+
+TEST(JoinFacingPieces, OnlyPiecesFacingWithinReach)
+{
+  // Beyond 2h; side by side; and one piece, whose ends face each other across a ring's
+  // gap (joinFacingEnds would close it): nothing is joined, nothing added.
+  const auto unchanged = [](Graph g, double h) {
+    std::vector<double> radius(g.nodes.size(), 0.1);
+    const Graph before = g;
+    EXPECT_EQ(joinFacingPieces(g, radius, h, 0.1), 0);
+    EXPECT_EQ(g.nodes.size(), before.nodes.size());
+    EXPECT_EQ(g.edges.size(), before.edges.size());
+    EXPECT_EQ(radius.size(), before.nodes.size());
+  };
+  Graph far;
+  addChain(far, {0, 0, 0}, {1, 0, 0}, 11);
+  addChain(far, {1.7, 0, 0}, {2.7, 0, 0}, 11);
+  unchanged(far, 0.3);
+  Graph beside;
+  addChain(beside, {0, 0, 0}, {1, 0, 0}, 11);
+  addChain(beside, {0, 0.3, 0}, {1, 0.3, 0}, 11);
+  unchanged(beside, 0.3);
+  unchanged(arcGraph(1.0, 0, 340), 0.3);
+  // The same far pieces at a larger scale are joined: the reach is the scale's.
+  std::vector<double> radius(far.nodes.size(), 0.1);
+  EXPECT_EQ(joinFacingPieces(far, radius, 0.4, 0.1), 1);
+  EXPECT_EQ(components(far), 1);
 }
 
 TEST(DropDoubledTips, AnEndAtACornerStays)

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <tuple>
 
 namespace pcl
@@ -93,6 +94,49 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
     pieces.join(g, a, b);
     joined[ua] = joined[ub] = 1;
     ++added;
+  }
+  normalizeEdges(g);
+  return added;
+}
+
+int
+joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing)
+{
+  if (!(h > 0.0) || !(spacing > 0.0) || radius.size() != g.nodes.size())
+    return 0;
+  std::vector<int> component;
+  if (connectedComponents(g, component) < 2)
+    return 0;
+  NodeScales scales;
+  scales.radius = radius;
+  scales.h.assign(g.nodes.size(), h);
+  normalizeEdges(g);
+  const std::set<Edge> before(g.edges.begin(), g.edges.end());
+  // An infinite loop factor makes no cycle a hole: only pieces are joined.
+  const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity());
+  if (added == 0)
+    return 0;
+  const std::vector<Edge> edges = g.edges;
+  g.edges.clear();
+  for (const Edge& e : edges) {
+    if (before.count(e) > 0) {
+      g.edges.push_back(e);
+      continue;
+    }
+    const auto a = static_cast<std::size_t>(e[0]), b = static_cast<std::size_t>(e[1]);
+    const Eigen::Vector3d pa = g.nodes[a], pb = g.nodes[b];
+    const double ra = radius[a], rb = radius[b];
+    const int segments = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / spacing)));
+    int previous = e[0];
+    for (int k = 1; k < segments; ++k) {
+      const double t = static_cast<double>(k) / segments;
+      g.nodes.push_back(pa + t * (pb - pa));
+      radius.push_back(ra + t * (rb - ra));
+      const int node = static_cast<int>(g.nodes.size()) - 1;
+      g.edges.push_back({previous, node});
+      previous = node;
+    }
+    g.edges.push_back({previous, e[1]});
   }
   normalizeEdges(g);
   return added;

@@ -59,6 +59,23 @@ continuesFreeEnd(const Graph& graph,
 int
 joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
 
+/** \brief Join the pieces of a finished (re-centred) skeleton whose free ends face each
+ *  other: joinFacingEnds with every node at the scale h, between different pieces only (no
+ *  new cycle), and each join laid out as a chain of nodes at most spacing apart whose radius
+ *  runs linearly from one end's to the other's.
+ *
+ * Before re-centering a tube scanned from one side has its nodes by the seen surface, and
+ * the ends of two pieces on either side of a stretch the scanner did not see (a coil of a
+ * helix hidden behind the one in front) need not face each other; once the ends lie on the
+ * axis (alignTipsWithBranches) they do.
+ * \param[in,out] graph the skeleton
+ * \param[in,out] radius per node radius; the new nodes' are appended
+ * \param[in] h the scale of every node (the reach of a join is twice it)
+ * \param[in] spacing the largest spacing of the nodes along a join (> 0)
+ * \return the number of joins */
+int
+joinFacingPieces(Graph& graph, std::vector<double>& radius, double h, double spacing);
+
 /** \brief Join free ends that run into another branch across a stretch the tracing left
  *  empty (a corner or a T whose tube was scanned thinly, or from one side only).
  *
