@@ -714,6 +714,95 @@ TEST(RecenterSkeleton, ANodeOnTheSeenSideIsFittedAgainAtTheScaleOfItsSection)
   }
 }
 
+/** A search over two clouds: windows up to switch_radius see the points of the first,
+ *  wider ones the points of the second (indices into their concatenation), as when a wider
+ *  window reaches another tube. */
+class TwoWindowSearch : public NeighborSearch
+{
+public:
+  TwoWindowSearch(const Points& cloud, std::size_t split, double switch_radius)
+  : cloud_(cloud), split_(split), switch_radius_(switch_radius)
+  {}
+
+  void
+  radiusSearch(const Eigen::Vector3d& query,
+               double radius,
+               std::vector<int>& indices,
+               std::vector<double>& sqr_distances) const override
+  {
+    indices.clear();
+    sqr_distances.clear();
+    const std::size_t begin = radius <= switch_radius_ ? 0 : split_;
+    const std::size_t end = radius <= switch_radius_ ? split_ : cloud_.size();
+    for (std::size_t i = begin; i < end; ++i) {
+      const double d2 = (cloud_[i] - query).squaredNorm();
+      if (d2 <= radius * radius) {
+        indices.push_back(static_cast<int>(i));
+        sqr_distances.push_back(d2);
+      }
+    }
+  }
+
+  void
+  nearestKSearch(const Eigen::Vector3d& query,
+                 int k,
+                 std::vector<int>& indices,
+                 std::vector<double>& sqr_distances) const override
+  {
+    BruteForceSearch(cloud_).nearestKSearch(query, k, indices, sqr_distances);
+  }
+
+  std::size_t
+  size() const override
+  {
+    return cloud_.size();
+  }
+
+private:
+  const Points& cloud_;
+  std::size_t split_;
+  double switch_radius_;
+};
+
+TEST(RecenterSkeleton, TheSecondFitMustFindTheSameCircle)
+{
+  // The branch of ANodeOnTheSeenSide... on a one-sided tube of radius r = 0.2, but the
+  // window of the second fit (at 1.5 r: 0.6 wide) sees another, full tube whose axis lies
+  // 0.1 from the nodes. Its circle passes every test; of radius 2 r it is another tube and
+  // the nodes stay where they are; of radius 1.1 r it is taken as the same circle.
+  const double r = 0.2;
+  const Tube seen(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), r, r);
+  for (const double other_radius : {2.0 * r, 1.1 * r}) {
+    Points cloud = sampleTube(seen, 15.0 * r, -0.5 * kPi, 0.5 * kPi, 12000, 0.0, 71);
+    const std::size_t split = cloud.size();
+    const Eigen::Vector3d other_axis = 0.9 * r * seen.e1 + 0.1 * seen.e2;
+    const Tube other(other_axis, seen.axis, other_radius, other_radius);
+    const Points far = sampleTube(other, 15.0 * r, 0.0, 2.0 * kPi, 12000, 0.0, 73);
+    cloud.insert(cloud.end(), far.begin(), far.end());
+    const TwoWindowSearch search(cloud, split, 0.3);
+    pcl::l1skeleton::Graph g;
+    for (int k = 0; k <= 20; ++k)
+      g.nodes.push_back(Eigen::Vector3d(-2.0 + 0.2 * k, 0.0, 0.0) + 0.9 * r * seen.e1);
+    for (int k = 0; k < 20; ++k)
+      g.edges.push_back({k, k + 1});
+    std::vector<double> radius(g.nodes.size(), 0.2 * r);
+    const int moved =
+        pcl::l1skeleton::recenterSkeleton(g, radius, cloud, search, 0.6 * r, RecenteringOptions{}, 1);
+    SCOPED_TRACE(::testing::Message() << "other tube's radius " << other_radius / r << " r");
+    if (other_radius > 1.25 * r) {
+      EXPECT_EQ(moved, 0);
+      for (int v = 1; v < 20; ++v) // still by the seen surface (the ends' alignment and the
+                                     // smoothing move nodes by a thousandth)
+        EXPECT_NEAR(seen.axisDistance(g.nodes[static_cast<std::size_t>(v)]), 0.9 * r, 0.01 * r) << "node " << v;
+    }
+    else {
+      EXPECT_EQ(moved, 19);
+      for (int v = 1; v < 20; ++v)
+        EXPECT_LT(other.axisDistance(g.nodes[static_cast<std::size_t>(v)]), 0.05 * r) << "node " << v;
+    }
+  }
+}
+
 TEST(RecenterSkeleton, NoLooseFitWhereASectionsWindowHoldsAJunction)
 {
   // A noisy tube (noise a quarter of its radius: only the loose fit of a noisy tube takes

@@ -16,6 +16,13 @@ namespace pcl
 {
 namespace l1skeleton
 {
+namespace
+{
+// A node's second fit (at the scale of its section's circle) is the same circle when their
+// radii differ by at most this fraction.
+constexpr double kSameCircle = 0.25;
+} // namespace
+
 int
 recenterSkeleton(Graph& g,
                  std::vector<double>& radius,
@@ -62,12 +69,15 @@ recenterSkeleton(Graph& g,
     // the points about it give a radius far below the tube's: the section's circle is then
     // right but lies farther from x than that scale lets a centre move (a one-view 20K torus:
     // every node refused, 0.83 radii off). The circle, found within the window, measures
-    // the tube: fit once more at its scale, under the same tests.
+    // the tube: fit once more at its scale, under the same tests, and take the fit only if
+    // it is that circle again. The wider window can reach another tube, and a circle round
+    // parts of two (on the noisy one-view cube, 2-5 times an edge's radius) can pass the
+    // tests there: such fits moved 6 of the cube's nodes onto other edges.
     if (!fit.moved && fit.section_radius > 0.0 && fit.section_radius <= options.search_ratio * scale) {
       const double wider = sectionScale(min_scale, fit.section_radius);
       if (wider > scale) {
         RecenteredNode again = fitAt(wider);
-        if (again.moved)
+        if (again.moved && std::abs(again.radius - fit.section_radius) <= kSameCircle * fit.section_radius)
           fit = again;
       }
     }
