@@ -36,7 +36,9 @@ sectionScale(double min_scale, double radius)
  *  same tests, at the scale of its section's circle (RecenteredNode::section_radius) when
  *  that scale is larger and the circle lies within the first window: on a tube scanned from
  *  one side the contraction leaves the node by the seen surface, radius[v] is a fraction of
- *  the tube's, and the centre lies farther from the node than that scale lets it move.
+ *  the tube's, and the centre lies farther from the node than that scale lets it move. The
+ *  second fit is taken only when its radius is within 25% of that circle's: its wider window
+ *  may reach another tube, and a circle round parts of two can pass the tests.
  * \param[in,out] graph the skeleton (positions change, topology does not)
  * \param[in,out] radius per node thickness: replaced by sqrt(a b) of accepted fits
  * \param[in] points input points
