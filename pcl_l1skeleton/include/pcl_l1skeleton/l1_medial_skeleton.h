@@ -313,7 +313,9 @@ public:
     return params_.density_weighting;
   }
 
-  /** \brief Re-centering by ellipse fitting (Section 4.4). Default on. */
+  /** \brief Re-centering by ellipse fitting (Section 4.4). Default on. Off, the skeleton
+   *  also skips the join of its pieces whose re-centred ends face each other
+   *  (joinFacingPieces), which needs the ends on their axes. */
   inline void
   setRecentering(bool enabled)
   {
