@@ -689,6 +689,19 @@ TEST(Recentering, ARefusedFitStillReportsTheRadiusOfItsSection)
   EXPECT_EQ(empty.section_radius, 0.0);
 }
 
+/** A branch of 21 nodes 0.2 apart along a tube's axis (x from -2 to 2), laid 0.9 radii off
+ *  it towards e1, the side a one-sided sampleTube sees: where the contraction leaves it. */
+pcl::l1skeleton::Graph
+seenSideChain(const Tube& tube)
+{
+  pcl::l1skeleton::Graph g;
+  for (int k = 0; k <= 20; ++k)
+    g.nodes.push_back(tube.origin + (-2.0 + 0.2 * k) * tube.axis + 0.9 * tube.ra * tube.e1);
+  for (int k = 0; k < 20; ++k)
+    g.edges.push_back({k, k + 1});
+  return g;
+}
+
 TEST(RecenterSkeleton, ANodeOnTheSeenSideIsFittedAgainAtTheScaleOfItsSection)
 {
   // A tube seen from one side, its branch laid 0.9 r off the axis on the seen side, with the
@@ -699,11 +712,7 @@ TEST(RecenterSkeleton, ANodeOnTheSeenSideIsFittedAgainAtTheScaleOfItsSection)
   const Tube tube(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), r, r);
   const Points cloud = sampleTube(tube, 15.0 * r, -0.5 * kPi, 0.5 * kPi, 12000, 0.01 * r, 71);
   const BruteForceSearch search(cloud);
-  pcl::l1skeleton::Graph g;
-  for (int k = 0; k <= 20; ++k)
-    g.nodes.push_back(Eigen::Vector3d(-2.0 + 0.2 * k, 0.0, 0.0) + 0.9 * r * tube.e1);
-  for (int k = 0; k < 20; ++k)
-    g.edges.push_back({k, k + 1});
+  pcl::l1skeleton::Graph g = seenSideChain(tube);
   std::vector<double> radius(g.nodes.size(), 0.2 * r);
   const int moved =
       pcl::l1skeleton::recenterSkeleton(g, radius, cloud, search, 0.6 * r, RecenteringOptions{}, 1);
@@ -714,14 +723,14 @@ TEST(RecenterSkeleton, ANodeOnTheSeenSideIsFittedAgainAtTheScaleOfItsSection)
   }
 }
 
-/** A search over two clouds: windows up to switch_radius see the points of the first,
- *  wider ones the points of the second (indices into their concatenation), as when a wider
- *  window reaches another tube. */
+/** A search over two clouds: windows up to switch_radius see the points of `near`, wider
+ *  ones the points of `far`, as when a wider window reaches another tube. Indices are into
+ *  their concatenation, near first. */
 class TwoWindowSearch : public NeighborSearch
 {
 public:
-  TwoWindowSearch(const Points& cloud, std::size_t split, double switch_radius)
-  : cloud_(cloud), split_(split), switch_radius_(switch_radius)
+  TwoWindowSearch(const Points& near, const Points& far, const Points& both, double switch_radius)
+  : near_(near), far_(far), both_(both), offset_(static_cast<int>(near.size())), switch_radius_(switch_radius)
   {}
 
   void
@@ -730,17 +739,13 @@ public:
                std::vector<int>& indices,
                std::vector<double>& sqr_distances) const override
   {
-    indices.clear();
-    sqr_distances.clear();
-    const std::size_t begin = radius <= switch_radius_ ? 0 : split_;
-    const std::size_t end = radius <= switch_radius_ ? split_ : cloud_.size();
-    for (std::size_t i = begin; i < end; ++i) {
-      const double d2 = (cloud_[i] - query).squaredNorm();
-      if (d2 <= radius * radius) {
-        indices.push_back(static_cast<int>(i));
-        sqr_distances.push_back(d2);
-      }
+    if (radius <= switch_radius_) {
+      near_.radiusSearch(query, radius, indices, sqr_distances);
+      return;
     }
+    far_.radiusSearch(query, radius, indices, sqr_distances);
+    for (int& index : indices)
+      index += offset_;
   }
 
   void
@@ -749,18 +754,18 @@ public:
                  std::vector<int>& indices,
                  std::vector<double>& sqr_distances) const override
   {
-    BruteForceSearch(cloud_).nearestKSearch(query, k, indices, sqr_distances);
+    both_.nearestKSearch(query, k, indices, sqr_distances);
   }
 
   std::size_t
   size() const override
   {
-    return cloud_.size();
+    return both_.size();
   }
 
 private:
-  const Points& cloud_;
-  std::size_t split_;
+  BruteForceSearch near_, far_, both_;
+  int offset_;
   double switch_radius_;
 };
 
@@ -773,18 +778,14 @@ TEST(RecenterSkeleton, TheSecondFitMustFindTheSameCircle)
   const double r = 0.2;
   const Tube seen(Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), r, r);
   for (const double other_radius : {2.0 * r, 1.1 * r}) {
-    Points cloud = sampleTube(seen, 15.0 * r, -0.5 * kPi, 0.5 * kPi, 12000, 0.0, 71);
-    const std::size_t split = cloud.size();
+    const Points near = sampleTube(seen, 15.0 * r, -0.5 * kPi, 0.5 * kPi, 12000, 0.0, 71);
     const Eigen::Vector3d other_axis = 0.9 * r * seen.e1 + 0.1 * seen.e2;
     const Tube other(other_axis, seen.axis, other_radius, other_radius);
     const Points far = sampleTube(other, 15.0 * r, 0.0, 2.0 * kPi, 12000, 0.0, 73);
+    Points cloud = near;
     cloud.insert(cloud.end(), far.begin(), far.end());
-    const TwoWindowSearch search(cloud, split, 0.3);
-    pcl::l1skeleton::Graph g;
-    for (int k = 0; k <= 20; ++k)
-      g.nodes.push_back(Eigen::Vector3d(-2.0 + 0.2 * k, 0.0, 0.0) + 0.9 * r * seen.e1);
-    for (int k = 0; k < 20; ++k)
-      g.edges.push_back({k, k + 1});
+    const TwoWindowSearch search(near, far, cloud, 0.3);
+    pcl::l1skeleton::Graph g = seenSideChain(seen);
     std::vector<double> radius(g.nodes.size(), 0.2 * r);
     const int moved =
         pcl::l1skeleton::recenterSkeleton(g, radius, cloud, search, 0.6 * r, RecenteringOptions{}, 1);
