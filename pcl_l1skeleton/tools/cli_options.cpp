@@ -176,7 +176,8 @@ options()
     t.push_back(integerOption("--samples", "number of samples; 0: use the sample ratio",
                               &S::setSampleCount, &S::getSampleCount));
     t.push_back(realOption("--sample-ratio",
-                           "fraction of the input drawn as samples when --samples is 0, in (0, 1]",
+                           "fraction of the input drawn as samples when --samples is 0, in (0, 1]; "
+                           "above 100,000 points the samples grow as N^(2/3), not N",
                            &S::setSampleRatio, &S::getSampleRatio));
     t.push_back(integerOption("--min-samples", "fewest samples drawn by ratio (at most the input)",
                               &S::setMinSampleCount, &S::getMinSampleCount));

@@ -78,7 +78,7 @@ cylinderFixture(std::uint64_t seed)
   Fixture f;
   f.q = noisyCylinder(2500, 1.0, 6.0, 0.02, seed);
   f.weights.assign(f.q.size(), 1.0 / 20.0);
-  f.params.max_iterations_per_stage = 8;
+  f.params.max_iterations_per_stage = 40;
   f.params.threads = 1;
   return f;
 }
@@ -178,6 +178,47 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
       EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i;
     }
   }
+}
+
+TEST(ContractionStage, EveryIterationIsEquationFourWhileTheInputRunsAreKept)
+{
+  // Each sample keeps the runs of input points it looked up until it has moved 0.08 h from
+  // there: every iteration must still sum over exactly the input points within h of where
+  // it is now. Each iteration is checked against one double-precision step from the iterate
+  // before it over brute-force neighbourhoods.
+  Fixture f = cylinderFixture(13);
+  f.params.convergence_tolerance = 0.0;
+  SampleState s(everyKth(f.q, 15));
+  for (std::size_t i = 0; i < s.size(); i += 9)
+    s.label[i] = SampleLabel::Branch;
+  const double h = 0.7;
+  // Off the surface first, where some samples move a third of h per iteration; the stage
+  // checked then moves them by 0.03-0.07 h per iteration.
+  f.params.max_iterations_per_stage = 40;
+  contractAtRadius(f.q, f.weights, s, h, f.params, {}, false);
+  f.params.max_iterations_per_stage = 9;
+  std::vector<SampleState> after{s}; // after[k]: the iterate after k iterations
+  contractAtRadius(f.q, f.weights, s, h, f.params, [&](int) { after.push_back(s); }, false);
+  ASSERT_EQ(after.size(), 10u);
+  std::vector<double> step(after.size(), 0.0); // the farthest any sample moved in iteration k
+  for (std::size_t k = 1; k < after.size(); ++k)
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (!after[0].isMoving(i))
+        continue;
+      const Eigen::Vector3d want = referenceStep(f, after[k - 1], i, h);
+      EXPECT_LT((after[k].x[i] - want).norm(), 1e-5 * h) << "iteration " << k << ", sample " << i;
+      step[k] = std::max(step[k], (after[k].x[i] - after[k - 1].x[i]).norm());
+    }
+  // Two iterations in a row within the margin (the runs kept for the second), and more in
+  // all (looked up again).
+  double fewest_two = 1.0 / 0.0, all = 0.0;
+  for (std::size_t k = 1; k < after.size(); ++k) {
+    if (k > 1)
+      fewest_two = std::min(fewest_two, step[k - 1] + step[k]);
+    all += step[k];
+  }
+  EXPECT_LT(fewest_two, 0.08 * h);
+  EXPECT_GT(all, 0.16 * h);
 }
 
 TEST(ContractionStage, CrowdedSampleNeighbourhoodsAreSubsampled)

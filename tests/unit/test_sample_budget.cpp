@@ -2,17 +2,20 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
  * sampleCount and sigmaSmoothingK against values worked out by hand: the ratio, the
- * minimum and an explicit count; K grows with the samples the minimum adds, up to twice.
+ * minimum and an explicit count; K grows with the samples the minimum adds, up to twice;
+ * above 100,000 points the ratio's samples grow as |Q|^(2/3).
  */
 #include <pcl_l1skeleton/common/sample_budget.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace
 {
 using pcl::l1skeleton::Parameters;
+using pcl::l1skeleton::ratioSamples;
 using pcl::l1skeleton::sampleCount;
 using pcl::l1skeleton::sigmaSmoothingK;
 
@@ -33,6 +36,26 @@ TEST(SampleCount, RatioMinimumAndExplicitCount)
   EXPECT_EQ(sampleCount(budget(300), 20000), 1000u);
   EXPECT_EQ(sampleCount(budget(2000, 700), 100000), 700u) << "an explicit count wins";
   EXPECT_EQ(sampleCount(budget(2000, 700), 500), 500u);
+}
+
+TEST(SampleCount, AboveTheGrowthSizeTheSamplesGrowAsTheTwoThirdsPower)
+{
+  // 5% up to 100,000 points, continuous there.
+  EXPECT_DOUBLE_EQ(ratioSamples(0.05, 100000), 5000.0);
+  EXPECT_NEAR(ratioSamples(0.05, 100001), 5000.0 * std::pow(1.00001, 2.0 / 3.0), 1e-9);
+  // 8 times the points: 4 times the samples (8^(2/3)), whatever the ratio.
+  EXPECT_NEAR(ratioSamples(0.05, 800000), 20000.0, 1e-9);
+  EXPECT_NEAR(ratioSamples(0.1, 800000), 40000.0, 1e-9);
+  // 1M points: 5000 * 10^(2/3) = 23208.
+  EXPECT_EQ(sampleCount(budget(2000), 1000000), 23208u);
+  EXPECT_EQ(sampleCount(budget(2000), 800000), 20000u);
+  // The minimum and an explicit count still win.
+  EXPECT_EQ(sampleCount(budget(30000), 1000000), 30000u);
+  EXPECT_EQ(sampleCount(budget(2000, 50000), 1000000), 50000u);
+  // The ratio's samples (not 5% of the points) are what K compares with: 30000 drawn against
+  // 23208 by ratio, 5 * 1.293 = 6.46, rounded to 6; 5% of 1M (50000) would keep K = 5.
+  EXPECT_EQ(sigmaSmoothingK(budget(30000), 1000000), 6);
+  EXPECT_EQ(sigmaSmoothingK(budget(2000), 1000000), 5);
 }
 
 TEST(SigmaSmoothingK, GrowsWithTheSamplesTheMinimumAdds)

@@ -240,7 +240,9 @@ public:
     return params_.sample_count;
   }
 
-  /** \brief Fraction of the input drawn as samples when the sample count is 0. Default 0.05. */
+  /** \brief Fraction of the input drawn as samples when the sample count is 0, up to
+   *  100,000 points; above, the samples grow as |Q|^(2/3) (as many per neighbourhood of h0
+   *  as at 100,000 points). Default 0.05. */
   inline void
   setSampleRatio(double ratio)
   {

@@ -11,13 +11,21 @@ namespace pcl
 {
 namespace l1skeleton
 {
+double
+ratioSamples(double sample_ratio, std::size_t points)
+{
+  const auto n = static_cast<double>(points);
+  if (n <= kSampleGrowthPoints)
+    return sample_ratio * n;
+  return sample_ratio * n * std::cbrt(kSampleGrowthPoints / n);
+}
+
 std::size_t
 sampleCount(const Parameters& p, std::size_t points)
 {
   if (p.sample_count > 0)
     return std::min(static_cast<std::size_t>(p.sample_count), points);
-  const auto by_ratio =
-      static_cast<std::size_t>(std::llround(p.sample_ratio * static_cast<double>(points)));
+  const auto by_ratio = static_cast<std::size_t>(std::llround(ratioSamples(p.sample_ratio, points)));
   const auto minimum = std::min(static_cast<std::size_t>(std::max(p.min_sample_count, 0)), points);
   return std::min(std::max(by_ratio, minimum), points);
 }
@@ -25,7 +33,7 @@ sampleCount(const Parameters& p, std::size_t points)
 int
 sigmaSmoothingK(const Parameters& p, std::size_t points)
 {
-  const double by_ratio = p.sample_ratio * static_cast<double>(points);
+  const double by_ratio = ratioSamples(p.sample_ratio, points);
   const auto samples = static_cast<double>(sampleCount(p, points));
   if (p.sample_count > 0 || !(by_ratio > 0.0) || samples <= by_ratio)
     return p.sigma_smoothing_k;

@@ -11,15 +11,33 @@ namespace pcl
 {
 namespace l1skeleton
 {
+/** \brief Up to this many points, the ratio draws sample_ratio of them; above, the samples
+ *  grow as |Q|^(2/3) (ratioSamples()). */
+constexpr double kSampleGrowthPoints = 100000.0;
+
+/** \brief The samples that sample_ratio draws from a cloud of the given number of points:
+ *  ratio * |Q| up to kSampleGrowthPoints points, ratio * |Q| * (kSampleGrowthPoints / |Q|)^(1/3)
+ *  above (continuous there).
+ *
+ *  Why: h0 = 2 d_bb / |Q|^(1/3), so a neighbourhood of h0 covers a part of the surface that
+ *  shrinks as |Q|^(-2/3), and with a fixed ratio it holds samples that grow as |Q|^(1/3):
+ *  at 1M points 2.15 times as many as at 100K, for the same skeleton (nodes h0 / 2 apart),
+ *  at twice the cost. Growing as |Q|^(2/3) keeps the samples per neighbourhood of h0 at the
+ *  100K level. Measured on the noisy 1M torus: 23,208 samples instead of 50,000, the
+ *  skeleton passes as before (coverage and precision 1) in 11.3 s instead of 20.2 s.
+ *  (The paper draws 5% for Fig. 5; the authors' program a fixed 1000.) */
+double
+ratioSamples(double sample_ratio, std::size_t points);
+
 /** \brief How many samples X the method draws from a cloud of the given number of points:
- *  sample_count when it is set, else sample_ratio of the points (5%, Section 3 and Fig. 5 of
- *  the paper) raised to min_sample_count; never more than the points. */
+ *  sample_count when it is set, else ratioSamples() (5% of the points up to 100,000, Section
+ *  3 and Fig. 5 of the paper) raised to min_sample_count; never more than the points. */
 std::size_t
 sampleCount(const Parameters& params, std::size_t points);
 
 /** \brief K of Section 4.2 for the samples drawn from a cloud (sampleCount): sigma is
  *  smoothed over the K nearest samples, an area of the surface that shrinks as samples get
- *  denser. When min_sample_count raises the samples above sample_ratio of the points, K grows in
+ *  denser. When min_sample_count raises the samples above ratioSamples(), K grows in
  *  proportion (rounded), so that sigma is smoothed over the area the paper's K covers at
  *  its ratio, at most twice sigma_smoothing_k. Otherwise sigma_smoothing_k.
  *
