@@ -150,6 +150,16 @@ TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
   }
 }
 
+// Every 15th input point as a sample, every 9th of them a frozen branch point.
+SampleState
+partlyFrozenSamples(const Fixture& f)
+{
+  SampleState s(everyKth(f.q, 15));
+  for (std::size_t i = 0; i < s.size(); i += 9)
+    s.label[i] = SampleLabel::Branch;
+  return s;
+}
+
 TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
 {
   // One Jacobi step from the same iterate, recomputed with the double-precision building
@@ -157,9 +167,7 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
   // sigma from Eq. (2), frozen and removed samples in the repulsion as the stage has them.
   Fixture f = cylinderFixture(11);
   f.params.max_iterations_per_stage = 1;
-  SampleState s(everyKth(f.q, 15));
-  for (std::size_t i = 0; i < s.size(); i += 9)
-    s.label[i] = SampleLabel::Branch;
+  SampleState s = partlyFrozenSamples(f);
   for (std::size_t i = 4; i < s.size(); i += 13)
     s.label[i] = SampleLabel::Removed;
   const SampleState before = s;
@@ -188,9 +196,7 @@ TEST(ContractionStage, EveryIterationIsEquationFourWhileTheInputRunsAreKept)
   // before it over brute-force neighbourhoods.
   Fixture f = cylinderFixture(13);
   f.params.convergence_tolerance = 0.0;
-  SampleState s(everyKth(f.q, 15));
-  for (std::size_t i = 0; i < s.size(); i += 9)
-    s.label[i] = SampleLabel::Branch;
+  SampleState s = partlyFrozenSamples(f);
   const double h = 0.7;
   // Off the surface first, where some samples move a third of h per iteration; the stage
   // checked then moves them by 0.03-0.07 h per iteration.
