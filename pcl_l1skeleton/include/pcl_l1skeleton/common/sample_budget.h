@@ -23,8 +23,10 @@ constexpr double kSampleGrowthPoints = 100000.0;
  *  shrinks as |Q|^(-2/3), and with a fixed ratio it holds samples that grow as |Q|^(1/3):
  *  at 1M points 2.15 times as many as at 100K, for the same skeleton (nodes h0 / 2 apart),
  *  at twice the cost. Growing as |Q|^(2/3) keeps the samples per neighbourhood of h0 at the
- *  100K level. Measured on the noisy 1M torus: 23,208 samples instead of 50,000, the
- *  skeleton passes as before (coverage and precision 1) in 11.3 s instead of 20.2 s.
+ *  100K level. Measured (docs/benchmark.md): with 23,208 samples instead of 50,000 the noisy
+ *  1M torus takes 11.1 s instead of 19.8 s and passes as before (coverage and precision 1);
+ *  the noisy 1M tree 11.2 s instead of 17.9 s (coverage 0.745 as before, precision 0.849
+ *  instead of 0.780). The report at 300K points passed 32 of 48 cases instead of 28.
  *  (The paper draws 5% for Fig. 5; the authors' program a fixed 1000.) */
 double
 ratioSamples(double sample_ratio, std::size_t points);
