@@ -191,11 +191,15 @@ TEST(JoinFacingEnds, OneJoinPerPairOfComponentsShortestFirst)
   const int b = addArc(g, 1.0, 180, 345, 5);
   const int a_last = b - 1, b_last = static_cast<int>(g.nodes.size()) - 1;
   ASSERT_EQ(components(g), 2);
-  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor), 2);
+  std::vector<Edge> joins{{0, 1}}; // cleared by the call
+  EXPECT_EQ(joinFacingEnds(g, uniformScales(g), kLoopFactor, &joins), 2);
   EXPECT_TRUE(hasEdge(g, a_last, b));
   EXPECT_TRUE(hasEdge(g, b_last, a));
   EXPECT_EQ(components(g), 1);
   EXPECT_EQ(independentLoops(g), 1);
+  // The joins it reports, in the order it chose them: the shorter gap first.
+  EXPECT_EQ(joins, (std::vector<Edge>{{std::min(a_last, b), std::max(a_last, b)},
+                                      {std::min(a, b_last), std::max(a, b_last)}}));
 }
 
 /** An arc of radius r at 10-degree steps from `from` to `to` degrees, in the xy plane. */

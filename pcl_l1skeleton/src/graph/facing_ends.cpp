@@ -57,8 +57,10 @@ continuesFreeEnd(const Graph& g,
 }
 
 int
-joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
+joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor, std::vector<Edge>* joins)
 {
+  if (joins)
+    joins->clear();
   PieceJoins pieces(g);
   const std::vector<std::vector<int>>& adj = pieces.adjacency();
   std::vector<int> ends;
@@ -93,6 +95,8 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor)
       continue;
     pieces.join(g, a, b);
     joined[ua] = joined[ub] = 1;
+    if (joins)
+      joins->push_back({std::min(a, b), std::max(a, b)});
     ++added;
   }
   normalizeEdges(g);
@@ -110,16 +114,16 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
   NodeScales scales;
   scales.radius = radius;
   scales.h.assign(g.nodes.size(), h);
-  normalizeEdges(g);
-  const std::set<Edge> before(g.edges.begin(), g.edges.end());
   // An infinite loop factor makes no cycle a hole: only pieces are joined.
-  const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity());
+  std::vector<Edge> joins;
+  const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity(), &joins);
   if (added == 0)
     return 0;
+  const std::set<Edge> laid_out(joins.begin(), joins.end()); // replaced by chains below
   const std::vector<Edge> edges = g.edges;
   g.edges.clear();
   for (const Edge& e : edges) {
-    if (before.count(e) > 0) {
+    if (laid_out.count(e) == 0) {
       g.edges.push_back(e);
       continue;
     }

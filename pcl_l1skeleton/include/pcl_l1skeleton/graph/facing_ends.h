@@ -55,9 +55,14 @@ continuesFreeEnd(const Graph& graph,
  * \param[in,out] graph the skeleton
  * \param[in] scales per node the radius and the h at which it formed
  * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
+ * \param[out] joins when not null, the edges added ({a, b} with a < b, in the order
+ *  they were chosen)
  * \return the number of edges added */
 int
-joinFacingEnds(Graph& graph, const NodeScales& scales, double loop_factor);
+joinFacingEnds(Graph& graph,
+               const NodeScales& scales,
+               double loop_factor,
+               std::vector<Edge>* joins = nullptr);
 
 /** \brief Join the pieces of a finished (re-centred) skeleton whose free ends face each
  *  other: joinFacingEnds with every node at the scale h, between different pieces only (no
