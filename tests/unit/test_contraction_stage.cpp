@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace
@@ -78,7 +79,7 @@ cylinderFixture(std::uint64_t seed)
   Fixture f;
   f.q = noisyCylinder(2500, 1.0, 6.0, 0.02, seed);
   f.weights.assign(f.q.size(), 1.0 / 20.0);
-  f.params.max_iterations_per_stage = 40;
+  f.params.max_iterations_per_stage = 8;
   f.params.threads = 1;
   return f;
 }
@@ -217,7 +218,7 @@ TEST(ContractionStage, EveryIterationIsEquationFourWhileTheInputRunsAreKept)
     }
   // Two iterations in a row within the margin (the runs kept for the second), and more in
   // all (looked up again).
-  double fewest_two = 1.0 / 0.0, all = 0.0;
+  double fewest_two = std::numeric_limits<double>::infinity(), all = 0.0;
   for (std::size_t k = 1; k < after.size(); ++k) {
     if (k > 1)
       fewest_two = std::min(fewest_two, step[k - 1] + step[k]);

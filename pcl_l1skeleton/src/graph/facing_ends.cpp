@@ -114,6 +114,7 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
   NodeScales scales;
   scales.radius = radius;
   scales.h.assign(g.nodes.size(), h);
+  normalizeEdges(g); // ends are nodes of degree 1: no doubled edge may hide one
   // An infinite loop factor makes no cycle a hole: only pieces are joined.
   std::vector<Edge> joins;
   const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity(), &joins);
