@@ -373,10 +373,46 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
   const std::size_t want = std::min<std::size_t>(k > 0 ? static_cast<std::size_t>(k) : 0, available);
   if (want == 0 || !query.allFinite())
     return;
-  std::vector<int> found;
-  std::vector<double> d2;
-  std::vector<std::pair<double, int>> best;
   const double extent = std::max({dims_[0], dims_[1], dims_[2]}) * cell_;
+  const double give_up = 2.0 * extent + (query - origin_).norm();
+  if (want == 1) {
+    // The nearest alone (a point-to-node map asks this of every input point): the least
+    // (squared distance, index) pair of the same balls, kept on the fly instead of listed,
+    // so the result is the one the general path below returns.
+    const auto nearest = [&](auto&& point) {
+      for (double radius = cell_;; radius *= 2.0) {
+        const double r2 = radius * radius;
+        double best_d2 = std::numeric_limits<double>::infinity();
+        int best_i = -1;
+        forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end, const Row&) {
+          for (std::uint32_t s = begin; s < end; ++s) {
+            const double d2 = (point(s) - query).squaredNorm();
+            if (!(d2 <= r2))
+              continue;
+            const int i = sorted_[s];
+            if (i != skip && (d2 < best_d2 || (d2 == best_d2 && i < best_i))) {
+              best_d2 = d2;
+              best_i = i;
+            }
+          }
+        });
+        if (best_i >= 0) {
+          indices.push_back(best_i);
+          sqr_distances.push_back(best_d2);
+          return;
+        }
+        if (radius > give_up)
+          return;
+      }
+    };
+    withSortedPoints(nearest);
+    return;
+  }
+  // Scratch kept per thread: the searches of a cloud's points would otherwise allocate
+  // three lists each.
+  thread_local std::vector<int> found;
+  thread_local std::vector<double> d2;
+  thread_local std::vector<std::pair<double, int>> best;
   // Grow the radius until the ball holds enough points; points within the radius are then
   // guaranteed to include the k nearest.
   for (double radius = cell_;; radius *= 2.0) {
@@ -387,7 +423,7 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
     for (std::size_t i = 0; i < found.size(); ++i)
       if (found[i] != skip)
         best.emplace_back(d2[i], found[i]);
-    if (best.size() >= want || radius > 2.0 * extent + (query - origin_).norm())
+    if (best.size() >= want || radius > give_up)
       break;
   }
   // Only the k nearest need an order (ties by index: pairs compare totally).

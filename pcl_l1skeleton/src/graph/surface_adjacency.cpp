@@ -120,11 +120,13 @@ surfaceContacts(const Points& points, const std::vector<int>& node_of_point, dou
           const std::ptrdiff_t s = by_node[g].second;
           const Eigen::Vector3d& p = points[static_cast<std::size_t>(order[static_cast<std::size_t>(s)])];
           grid.radiusRuns(p, eps, runs);
+          // Each point pair once: the earlier of the two in grid order counts it, so only the
+          // entries after s are read (the runs ascend: about half of them).
+          const auto first = static_cast<std::uint32_t>(s + 1);
           for (const auto& run : runs)
-            for (std::uint32_t t = run[0]; t < run[1]; ++t) {
+            for (std::uint32_t t = std::max(run[0], first); t < run[1]; ++t) {
               const int b = node_in_order[t];
-              // Each point pair once: the earlier of the two in grid order counts it.
-              if (b == a || b < 0 || static_cast<std::ptrdiff_t>(t) <= s)
+              if (b == a || b < 0)
                 continue;
               if ((points[static_cast<std::size_t>(order[t])] - p).squaredNorm() <= eps2 &&
                   count[static_cast<std::size_t>(b)]++ == 0)
