@@ -177,7 +177,7 @@ options()
                               &S::setSampleCount, &S::getSampleCount));
     t.push_back(realOption("--sample-ratio",
                            "fraction of the input drawn as samples when --samples is 0, in (0, 1]; "
-                           "above 100,000 points the samples grow as N^(2/3), not N",
+                           "above 40,000 points the samples grow as N^(2/3), not N",
                            &S::setSampleRatio, &S::getSampleRatio));
     t.push_back(integerOption("--min-samples", "fewest samples drawn by ratio (at most the input)",
                               &S::setMinSampleCount, &S::getMinSampleCount));

@@ -3,7 +3,7 @@
  *
  * sampleCount and sigmaSmoothingK against values worked out by hand: the ratio, the
  * minimum and an explicit count; K grows with the samples the minimum adds, up to twice;
- * above 100,000 points the ratio's samples grow as |Q|^(2/3).
+ * above 40,000 points the ratio's samples grow as |Q|^(2/3).
  */
 #include <pcl_l1skeleton/common/sample_budget.h>
 
@@ -30,7 +30,8 @@ budget(int minimum, int count = 0)
 
 TEST(SampleCount, RatioMinimumAndExplicitCount)
 {
-  EXPECT_EQ(sampleCount(budget(2000), 100000), 5000u) << "5% when it is above the minimum";
+  EXPECT_EQ(sampleCount(budget(2000), 40000), 2000u) << "5% of 40,000: the minimum itself";
+  EXPECT_EQ(sampleCount(budget(1000), 30000), 1500u) << "5% when it is above the minimum";
   EXPECT_EQ(sampleCount(budget(2000), 20000), 2000u) << "5% is 1000: raised to the minimum";
   EXPECT_EQ(sampleCount(budget(2000), 1500), 1500u) << "never more than the points";
   EXPECT_EQ(sampleCount(budget(300), 20000), 1000u);
@@ -40,27 +41,29 @@ TEST(SampleCount, RatioMinimumAndExplicitCount)
 
 TEST(SampleCount, AboveTheGrowthSizeTheSamplesGrowAsTheTwoThirdsPower)
 {
-  // 5% up to 100,000 points, continuous there.
-  EXPECT_DOUBLE_EQ(ratioSamples(0.05, 100000), 5000.0);
-  EXPECT_NEAR(ratioSamples(0.05, 100001), 5000.0 * std::pow(1.00001, 2.0 / 3.0), 1e-9);
+  // 5% up to 40,000 points, continuous there.
+  EXPECT_DOUBLE_EQ(ratioSamples(0.05, 40000), 2000.0);
+  EXPECT_DOUBLE_EQ(ratioSamples(0.05, 20000), 1000.0);
+  EXPECT_NEAR(ratioSamples(0.05, 40001), 2000.0 * std::pow(40001.0 / 40000.0, 2.0 / 3.0), 1e-9);
   // 8 times the points: 4 times the samples (8^(2/3)), whatever the ratio.
-  EXPECT_NEAR(ratioSamples(0.05, 800000), 20000.0, 1e-9);
-  EXPECT_NEAR(ratioSamples(0.1, 800000), 40000.0, 1e-9);
-  // 1M points: 5000 * 10^(2/3) = 23208.
-  EXPECT_EQ(sampleCount(budget(2000), 1000000), 23208u);
-  EXPECT_EQ(sampleCount(budget(2000), 800000), 20000u);
+  EXPECT_NEAR(ratioSamples(0.05, 320000), 8000.0, 1e-9);
+  EXPECT_NEAR(ratioSamples(0.1, 320000), 16000.0, 1e-9);
+  // 100K points: 2000 * 2.5^(2/3) = 3684.03; 1M: 2000 * 25^(2/3) = 17099.76.
+  EXPECT_EQ(sampleCount(budget(2000), 100000), 3684u);
+  EXPECT_EQ(sampleCount(budget(2000), 1000000), 17100u);
+  EXPECT_EQ(sampleCount(budget(2000), 320000), 8000u);
   // The minimum and an explicit count still win.
   EXPECT_EQ(sampleCount(budget(30000), 1000000), 30000u);
   EXPECT_EQ(sampleCount(budget(2000, 50000), 1000000), 50000u);
   // The ratio's samples (not 5% of the points) are what K compares with: 30000 drawn against
-  // 23208 by ratio, 5 * 1.293 = 6.46, rounded to 6; 5% of 1M (50000) would keep K = 5.
-  EXPECT_EQ(sigmaSmoothingK(budget(30000), 1000000), 6);
+  // 17100 by ratio, 5 * 1.754 = 8.77, rounded to 9; 5% of 1M (50000) would keep K = 5.
+  EXPECT_EQ(sigmaSmoothingK(budget(30000), 1000000), 9);
   EXPECT_EQ(sigmaSmoothingK(budget(2000), 1000000), 5);
 }
 
 TEST(SigmaSmoothingK, GrowsWithTheSamplesTheMinimumAdds)
 {
-  // 5% of 100000 = 5000 samples: the paper's K.
+  // 3684 samples by ratio at 100,000 points, all drawn: the paper's K.
   EXPECT_EQ(sigmaSmoothingK(budget(2000), 100000), 5);
   // 30000 points: 1500 by ratio, 2000 drawn: 5 * 2000 / 1500 = 6.67, rounded to 7.
   EXPECT_EQ(sigmaSmoothingK(budget(2000), 30000), 7);

@@ -241,8 +241,8 @@ public:
   }
 
   /** \brief Fraction of the input drawn as samples when the sample count is 0, up to
-   *  100,000 points; above, the samples grow as |Q|^(2/3) (as many per neighbourhood of h0
-   *  as at 100,000 points). Default 0.05. */
+   *  40,000 points; above, the samples grow as |Q|^(2/3) (as many per neighbourhood of h0
+   *  as at 40,000 points). Default 0.05. */
   inline void
   setSampleRatio(double ratio)
   {

@@ -56,9 +56,10 @@ struct Parameters
   /** \brief Number of samples; 0 selects sample_ratio (ratioSamples()). */
   int sample_count = 0;
   /** \brief Fraction of the input drawn as samples when sample_count is 0 (5%, Fig. 5), up
-   *  to 100,000 points; above, the samples grow as |Q|^(2/3), which keeps as many samples
-   *  in a neighbourhood of h0 as at 100,000 points (ratioSamples() in
-   *  common/sample_budget.h): 23,208 at a million points instead of 50,000. */
+   *  to 40,000 points; above, the samples grow as |Q|^(2/3), which keeps as many samples
+   *  in a neighbourhood of h0 as at 40,000 points (ratioSamples() in
+   *  common/sample_budget.h): 3684 at 100,000 points, 17,100 at a million instead of
+   *  50,000. */
   double sample_ratio = 0.05;
   /** \brief Lower bound on the number of samples when the ratio gives fewer (never more
    *  than the input); it matters below 40,000 points. A skeleton needs samples along every
