@@ -89,6 +89,13 @@ add_library(pcl_l1skeleton::pcl_l1skeleton ALIAS pcl_l1skeleton)
 target_link_libraries(pcl_l1skeleton PUBLIC pcl_l1skeleton_headers
   "$<BUILD_INTERFACE:${PCL_SEARCH_LIBRARIES};${PCL_KDTREE_LIBRARIES};$<TARGET_NAME_IF_EXISTS:FLANN::FLANN>>")
 target_compile_options(pcl_l1skeleton PRIVATE ${PCL_L1SKELETON_WARNINGS})
+# A shared library's functions may be replaced by another's of the same name at load time
+# (ELF interposition), so by default every call between them goes through the PLT and none
+# is inlined: the grid's row lookups of every neighbour query among them. Nothing here is
+# meant to be interposed.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pcl_l1skeleton PRIVATE -fno-semantic-interposition)
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_l1skeleton PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -21,13 +21,22 @@ constexpr std::int64_t kDenseCellsPerPoint = 8;
 constexpr std::int64_t kDenseCellsConstant = 1 << 16;
 // Cell coordinates are clamped to this range so that keys never overflow.
 constexpr std::int64_t kMaxCellCoordinate = (std::int64_t{1} << 20) - 1;
-} // namespace
 
-std::int64_t
-UniformGrid::cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const
+/** floor(x) as an integer, clamped to [lo, hi] (x NaN: lo). The same as clamping
+ *  std::floor(x), without the library call that baseline x86-64 (no SSE4.1 rounding) makes
+ *  of it: a query computes about fifty of them, one pair per row of cells. The clamp also
+ *  keeps the conversion defined for a huge or infinite x. */
+inline std::int64_t
+clampedFloor(double x, std::int64_t lo, std::int64_t hi)
 {
-  return (iz * dims_[1] + iy) * dims_[0] + ix;
+  if (!(x >= static_cast<double>(lo)))
+    return lo;
+  if (!(x < static_cast<double>(hi)))
+    return hi;
+  const auto i = static_cast<std::int64_t>(x); // toward zero; x >= lo >= -2^53 here
+  return static_cast<double>(i) > x ? i - 1 : i;
 }
+} // namespace
 
 void
 UniformGrid::build(const Points& points, double cell_size)
@@ -182,8 +191,8 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
     const double b = (query[axis] + radius - origin_[axis]) / cell_;
     if (b < 0.0 || a >= static_cast<double>(dims_[axis]))
       return; // the ball misses the grid
-    lo[axis] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(a)));
-    hi[axis] = std::min<std::int64_t>(dims_[axis] - 1, static_cast<std::int64_t>(std::floor(b)));
+    lo[axis] = clampedFloor(a, 0, dims_[axis] - 1);
+    hi[axis] = clampedFloor(b, 0, dims_[axis] - 1);
   }
   const double rows = static_cast<double>(hi[1] - lo[1] + 1) * static_cast<double>(hi[2] - lo[2] + 1);
   if (hashed_ && rows > static_cast<double>(keys_.size())) {
@@ -223,10 +232,9 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
         continue;
       const double half = std::sqrt(r2 - gyz);
       const double qx = query[0] - origin_[0];
-      const std::int64_t x0 = std::max<std::int64_t>(
-          lo[0], static_cast<std::int64_t>(std::floor((qx - half) / cell_)));
-      const std::int64_t x1 = std::min<std::int64_t>(
-          hi[0], static_cast<std::int64_t>(std::floor((qx + half) / cell_)));
+      // Clamped one cell beyond [lo, hi]: the same x0 and x1 as floor, max and min.
+      const std::int64_t x0 = std::max(lo[0], clampedFloor((qx - half) / cell_, lo[0] - 1, hi[0] + 1));
+      const std::int64_t x1 = std::min(hi[0], clampedFloor((qx + half) / cell_, lo[0] - 1, hi[0] + 1));
       if (x0 > x1)
         continue;
       const auto range = rowRange(x0, x1, y, z);

@@ -120,7 +120,10 @@ public:
 
 private:
   std::int64_t
-  cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const;
+  cellKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) const
+  {
+    return (iz * dims_[1] + iy) * dims_[0] + ix;
+  }
 
   /** The cells of one visit of forEachRun(): cells x0..x1 of the x-row (y, z). */
   struct Row
