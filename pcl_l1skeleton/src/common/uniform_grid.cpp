@@ -383,15 +383,23 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
     return;
   const double extent = std::max({dims_[0], dims_[1], dims_[2]}) * cell_;
   const double give_up = 2.0 * extent + (query - origin_).norm();
+  // Grow the radius until the ball holds enough points: those within it then include the k
+  // nearest.
+  const auto growBall = [&](auto&& enough) {
+    for (double radius = cell_;; radius *= 2.0)
+      if (enough(radius) || radius > give_up)
+        return;
+  };
   if (want == 1) {
     // The nearest alone (a point-to-node map asks this of every input point): the least
     // (squared distance, index) pair of the same balls, kept on the fly instead of listed,
-    // so the result is the one the general path below returns.
-    const auto nearest = [&](auto&& point) {
-      for (double radius = cell_;; radius *= 2.0) {
+    // so the result is the one the general path below returns. Balls before the last held
+    // no point, so the pair need not be reset between them.
+    double best_d2 = std::numeric_limits<double>::infinity();
+    int best_i = -1;
+    withSortedPoints([&](auto&& point) {
+      growBall([&](double radius) {
         const double r2 = radius * radius;
-        double best_d2 = std::numeric_limits<double>::infinity();
-        int best_i = -1;
         forEachRun(query, radius, [&](std::uint32_t begin, std::uint32_t end, const Row&) {
           for (std::uint32_t s = begin; s < end; ++s) {
             const double d2 = (point(s) - query).squaredNorm();
@@ -404,16 +412,13 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
             }
           }
         });
-        if (best_i >= 0) {
-          indices.push_back(best_i);
-          sqr_distances.push_back(best_d2);
-          return;
-        }
-        if (radius > give_up)
-          return;
-      }
-    };
-    withSortedPoints(nearest);
+        return best_i >= 0;
+      });
+    });
+    if (best_i >= 0) {
+      indices.push_back(best_i);
+      sqr_distances.push_back(best_d2);
+    }
     return;
   }
   // Scratch kept per thread: the searches of a cloud's points would otherwise allocate
@@ -421,9 +426,7 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
   thread_local std::vector<int> found;
   thread_local std::vector<double> d2;
   thread_local std::vector<std::pair<double, int>> best;
-  // Grow the radius until the ball holds enough points; points within the radius are then
-  // guaranteed to include the k nearest.
-  for (double radius = cell_;; radius *= 2.0) {
+  growBall([&](double radius) {
     found.clear();
     d2.clear();
     visitCells(query, radius, found, d2);
@@ -431,9 +434,8 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
     for (std::size_t i = 0; i < found.size(); ++i)
       if (found[i] != skip)
         best.emplace_back(d2[i], found[i]);
-    if (best.size() >= want || radius > give_up)
-      break;
-  }
+    return best.size() >= want;
+  });
   // Only the k nearest need an order (ties by index: pairs compare totally).
   const std::size_t keep = std::min(best.size(), want);
   std::partial_sort(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(keep), best.end());

@@ -61,6 +61,7 @@ joinFacingEnds(Graph& g, const NodeScales& scales, double loop_factor, std::vect
 {
   if (joins)
     joins->clear();
+  normalizeEdges(g); // ends are nodes of degree 1: no doubled edge may hide one
   PieceJoins pieces(g);
   const std::vector<std::vector<int>>& adj = pieces.adjacency();
   std::vector<int> ends;
@@ -108,13 +109,14 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
 {
   if (!(h > 0.0) || !(spacing > 0.0) || radius.size() != g.nodes.size())
     return 0;
+  // One piece: nothing to join. Checked here because with the infinite loop factor below,
+  // every pair of facing ends of one piece would search the whole graph for a way round.
   std::vector<int> component;
   if (connectedComponents(g, component) < 2)
     return 0;
   NodeScales scales;
   scales.radius = radius;
   scales.h.assign(g.nodes.size(), h);
-  normalizeEdges(g); // ends are nodes of degree 1: no doubled edge may hide one
   // An infinite loop factor makes no cycle a hole: only pieces are joined.
   std::vector<Edge> joins;
   const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity(), &joins);

@@ -51,7 +51,9 @@ continuesFreeEnd(const Graph& graph,
  * Two ends of different components are always joined. Two ends of one component are
  * joined only when the new edge closes a hole (closesHole with loop_factor): the way round
  * is long, as in a ring or a cell whose scan has a gap; a short way round is a knot.
- * Each end takes at most one join, the shortest pairs first.
+ * Each end takes at most one join, the shortest pairs first. The edges are normalized
+ * (normalizeEdges()) before the ends are found, so that a doubled edge hides no end, and
+ * again after the joins.
  * \param[in,out] graph the skeleton
  * \param[in] scales per node the radius and the h at which it formed
  * \param[in] loop_factor cycles shorter than loop_factor * scale are not holes
