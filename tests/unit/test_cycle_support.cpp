@@ -4,8 +4,9 @@
  * chainAxisSupport and cutUnsupportedCycleChains on graphs laid by hand inside scanned
  * tubes with exact axes: two rails side by side, joined into a rectangle, whose gap a
  * chain without a tube crosses (the contraction's false loop on a thinly scanned helix) or
- * a scanned rung crosses (a true hole); and two rails joined by the crossing alone, which is
- * kept, since cutting it would split the skeleton.
+ * a scanned rung crosses (a true hole); two rails joined by the crossing alone, which is
+ * kept, since cutting it would split the skeleton; and a ring whose windows mostly show no
+ * axis, which a few crosswise ones do not cut.
  */
 #include <pcl_l1skeleton/graph/cycle_support.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
@@ -219,6 +220,82 @@ TEST(CutUnsupportedCycleChains, KeepsACrossingThatIsTheOnlyLink)
   EXPECT_EQ(cutUnsupportedCycleChains(g, localRadii(g, InsideTest(search)), q, search), 0);
   EXPECT_EQ(g.edges.size(), edges);
   EXPECT_EQ(connectedComponents(g, component), 1);
+}
+
+TEST(CutUnsupportedCycleChains, AFewClearWindowsDoNotCutARingWhoseOthersShowNoAxis)
+{
+  // A square ring of nodes with a spur at its first node (so the ring is a chain from that
+  // node back to it), inside a uniform block of points: windows of 0.2 there have no clear
+  // axis, as the patches of a tube scanned from one side around a misjudged radius. Lines
+  // of points across the ring make some windows clear, with an axis across the chain.
+  const auto layRing = [](Graph& g) {
+    const Eigen::Vector3d c[4] = {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}};
+    for (int k = 0; k < 4; ++k)
+      addNodes(g, c[k], c[(k + 1) % 4]);
+    const int n = static_cast<int>(g.nodes.size());
+    for (int v = 0; v < n; ++v)
+      g.edges.push_back({v, (v + 1) % n});
+    g.nodes.push_back({-0.05, 0, -0.05});
+    g.nodes.push_back({-0.1, 0, -0.1});
+    g.edges.push_back({0, n});
+    g.edges.push_back({n, n + 1});
+  };
+  const auto block = [](unit::Random& rng) {
+    Points q;
+    for (int i = 0; i < 3000; ++i) {
+      const Eigen::Vector3d u = rng.inBox(0.0, 1.0);
+      q.push_back({-0.3 + 1.6 * u.x(), -0.3 + 0.6 * u.y(), -0.3 + 1.6 * u.z()});
+    }
+    return q;
+  };
+  // Lines along y (across the ring, in the xz-plane) through the given points of it.
+  const auto addLines = [](Points& q, const std::vector<Eigen::Vector3d>& at) {
+    for (const Eigen::Vector3d& c : at)
+      for (int i = 0; i < 1000; ++i)
+        q.push_back(c + Eigen::Vector3d(0.0, -0.3 + 0.6 * i / 999.0, 0.0));
+  };
+  const std::vector<int> ring = [&] {
+    Graph g;
+    layRing(g);
+    std::vector<int> r;
+    for (int v = 0; v < 80; ++v)
+      r.push_back(v);
+    r.push_back(0);
+    return r;
+  }();
+  const std::vector<double> radius(82, 0.05);
+
+  unit::Random rng(16);
+  Graph few;
+  layRing(few);
+  Points q = block(rng);
+  addLines(q, {{0.3, 0, 0}, {0.7, 0, 0}});
+  {
+    const unit::BruteForceSearch search(q);
+    const ChainAxisSupport s = chainAxisSupport(few, ring, radius, q, search);
+    // Enough judged, all across, but under a quarter of the probes: kept.
+    ASSERT_GE(s.judged, 2);
+    EXPECT_LT(s.judged, s.probes / 4);
+    EXPECT_LT(s.median_cosine, 0.6);
+    EXPECT_EQ(cutUnsupportedCycleChains(few, radius, q, search), 0);
+    EXPECT_EQ(independentLoops(few), 1);
+  }
+  // Lines all round the ring, 0.25 apart (each alone in the windows near it): over a quarter
+  // of the probes judged, and the ring is cut.
+  Graph many;
+  layRing(many);
+  std::vector<Eigen::Vector3d> at;
+  for (const double t : {0.125, 0.375, 0.625, 0.875})
+    for (const Eigen::Vector3d& side : {Eigen::Vector3d(t, 0, 0), Eigen::Vector3d(1, 0, t),
+                                        Eigen::Vector3d(t, 0, 1), Eigen::Vector3d(0, 0, t)})
+      at.push_back(side);
+  addLines(q, at);
+  const unit::BruteForceSearch search(q);
+  const ChainAxisSupport s = chainAxisSupport(many, ring, radius, q, search);
+  EXPECT_GE(s.judged, s.probes / 4);
+  EXPECT_LT(s.median_cosine, 0.6);
+  EXPECT_EQ(cutUnsupportedCycleChains(many, radius, q, search), 1);
+  EXPECT_EQ(independentLoops(many), 0);
 }
 
 } // namespace

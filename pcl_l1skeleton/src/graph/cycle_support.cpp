@@ -39,6 +39,14 @@ constexpr double kMinMedianCosine = 0.6;
 // Fewest judged probes to cut a chain: the false chains across a helix's coils are short,
 // and the windows near their ends see the coils' junctions.
 constexpr int kMinJudged = 2;
+// Fewest judged probes, as a share of those placed, to cut a chain. Where most windows show
+// no clear axis, the local radius misjudges the tube (a tube scanned from one side, whose
+// windows are patches of its seen surface) and the few clear ones say little: over the 20K
+// report's cases (seeds 0-6), the chains rightly cut (on the false loops of a helix and a
+// tree) had 30% to 86% of their probes judged; those with 4% or 5% were a ladder's rung
+// (a real hole lost) and a figure's limb, and a torus scanned from one side lost its whole
+// ring (7 of 217 probes judged) wherever a spur made the ring a chain.
+constexpr double kMinJudgedShare = 0.25;
 
 const Eigen::Vector3d&
 node(const Graph& g, const std::vector<int>& chain, std::size_t k)
@@ -165,6 +173,7 @@ chainAxisSupport(const Graph& g,
   for (const Probe& probe : probes)
     if (probe.clear && static_cast<double>(probe.count) >= min_count)
       cosines.push_back(probe.cosine);
+  support.probes = static_cast<int>(probes.size());
   support.judged = static_cast<int>(cosines.size());
   support.median_cosine = upperMedian(std::move(cosines), 1.0);
   return support;
@@ -185,7 +194,8 @@ cutUnsupportedCycleChains(Graph& g,
     if (branches.closed[c] || !onCycle(adj, chain))
       continue;
     const ChainAxisSupport s = chainAxisSupport(g, chain, radius, points, search);
-    if (s.judged >= kMinJudged && s.median_cosine < kMinMedianCosine)
+    if (s.judged >= kMinJudged && s.judged >= kMinJudgedShare * s.probes &&
+        s.median_cosine < kMinMedianCosine)
       unsupported.emplace_back(s.median_cosine, c);
   }
   std::sort(unsupported.begin(), unsupported.end());

@@ -15,6 +15,7 @@ namespace l1skeleton
 /** \brief How well the data around a chain of skeleton nodes run along it. */
 struct ChainAxisSupport
 {
+  int probes = 0;             //!< probes placed along the chain
   int judged = 0;             //!< probes whose window had a clear axis and enough points
   double median_cosine = 1.0; //!< median |cos| between that axis and the chain (1 when none)
 };
@@ -50,7 +51,10 @@ chainAxisSupport(const Graph& graph,
  *
  * A chain between two nodes of degree other than 2 that lies on a cycle (its ends stay
  * connected without it, or it returns to its junction) is cut when at least 2 of its
- * probes are judged by chainAxisSupport and their median cosine is below 0.6 (53 degrees).
+ * probes, and at least a quarter of them, are judged by chainAxisSupport and their median
+ * cosine is below 0.6 (53 degrees). Where fewer are judged, most windows show no clear
+ * axis: the local radius misjudges the tube there (a tube scanned from one side), and the
+ * few clear windows are no evidence.
  * Chains are cut from the worst supported on, each checked again against the graph the
  * earlier cuts left, so that a cut never disconnects the skeleton. Closed loops without a
  * junction are left alone. The interior nodes of a cut chain are left without edges.
@@ -60,7 +64,10 @@ chainAxisSupport(const Graph& graph,
  * cosines of 0.735 or more (95% of them above 0.978), and none is cut; on the other shapes,
  * which have no hole, 8 of 68 judged chains on (false) loops are cut, with medians of 0.05
  * to 0.56: chains across the non-uniform helix's coils, a figure's and a tree's limbs. The
- * false loops whose chains lie along the data (medians up to 0.97) stay.
+ * false loops whose chains lie along the data (medians up to 0.97) stay. (Measured before the
+ * quarter rule. Later defaults, over seeds 0-6, cut 5 chains without it: the two with 4% and
+ * 5% of their probes judged were a ladder's rung, a true hole, and a figure's limb; those of the
+ * helix and the tree had 30% to 86%.)
  * \param[in,out] graph the skeleton
  * \param[in] radius local radius per node
  * \param[in] points the input points Q
