@@ -232,9 +232,9 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
         continue;
       const double half = std::sqrt(r2 - gyz);
       const double qx = query[0] - origin_[0];
-      // Clamped one cell beyond [lo, hi]: the same x0 and x1 as floor, max and min.
-      const std::int64_t x0 = std::max(lo[0], clampedFloor((qx - half) / cell_, lo[0] - 1, hi[0] + 1));
-      const std::int64_t x1 = std::min(hi[0], clampedFloor((qx + half) / cell_, lo[0] - 1, hi[0] + 1));
+      // x0 may pass hi and x1 fall below lo by one cell: the row then misses the ball.
+      const std::int64_t x0 = clampedFloor((qx - half) / cell_, lo[0], hi[0] + 1);
+      const std::int64_t x1 = clampedFloor((qx + half) / cell_, lo[0] - 1, hi[0]);
       if (x0 > x1)
         continue;
       const auto range = rowRange(x0, x1, y, z);
