@@ -12,9 +12,11 @@ namespace pcl
 namespace l1skeleton
 {
 /** \brief Up to this many points, the ratio draws sample_ratio of them; above, the samples
- *  grow as |Q|^(2/3) (ratioSamples()). It is where the default 5% reaches the default
- *  minimum of 2000 samples: below it the minimum decides, above it the growth. */
-constexpr double kSampleGrowthPoints = 40000.0;
+ *  grow as |Q|^(2/3) (ratioSamples()). It is where the default ratio (5%) reaches the
+ *  default minimum (2000 samples): below it the minimum decides, above it the growth. */
+constexpr double kSampleGrowthPoints =
+    Parameters{}.min_sample_count / Parameters{}.sample_ratio;
+static_assert(kSampleGrowthPoints == 40000.0, "the documented sizes (40,000 points) assume it");
 
 /** \brief The samples that sample_ratio draws from a cloud of the given number of points:
  *  ratio * |Q| up to kSampleGrowthPoints points, ratio * |Q| * (kSampleGrowthPoints / |Q|)^(1/3)
