@@ -54,6 +54,8 @@ Parameters::validate() const
     msg << "iterations per stage must be at least 1, got " << max_iterations_per_stage;
   else if (!finite(convergence_tolerance) || convergence_tolerance < 0.0)
     msg << "convergence tolerance must be non-negative, got " << convergence_tolerance;
+  else if (!finite(relaxation) || relaxation < 1.0 || relaxation >= 2.0)
+    msg << "relaxation must be in [1, 2), got " << relaxation;
   else if (max_stages < 1)
     msg << "maximum number of stages must be at least 1, got " << max_stages;
   else if (threads < 0)

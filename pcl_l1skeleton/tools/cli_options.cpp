@@ -184,8 +184,12 @@ options()
     t.push_back(integerOption("--max-iterations", "cap on the contraction iterations per stage",
                               &S::setMaxIterationsPerStage, &S::getMaxIterationsPerStage));
     t.push_back(realOption("--tolerance",
-                           "a stage ends when the mean movement per iteration is below this * h",
+                           "a stage ends when the mean step of Eq. (4) per iteration is below this * h",
                            &S::setConvergenceTolerance, &S::getConvergenceTolerance));
+    t.push_back(realOption("--relaxation",
+                           "over-relaxation of the contraction step: each iteration moves a sample "
+                           "this many times the step of Eq. (4), in [1, 2); 1: the paper's",
+                           &S::setRelaxation, &S::getRelaxation));
     t.push_back(integerOption("--max-stages", "cap on the number of neighbourhood sizes",
                               &S::setMaxStages, &S::getMaxStages));
     t.push_back(disableOption("--no-density", "turn off the density weighting (Section 4.3)",

@@ -188,6 +188,8 @@ loadParameters(const ::ros::NodeHandle& nh,
                [&](int v) { s.setMaxIterationsPerStage(v); });
   read.number("convergence_tolerance", [&] { return s.getConvergenceTolerance(); },
               [&](double v) { s.setConvergenceTolerance(v); });
+  read.number("relaxation", [&] { return s.getRelaxation(); },
+              [&](double v) { s.setRelaxation(v); });
   read.integer("max_stages", [&] { return s.getMaxStages(); },
                [&](int v) { s.setMaxStages(v); });
   read.boolean("density_weighting", [&] { return s.getDensityWeighting(); },

@@ -26,7 +26,7 @@ namespace ros1
  *  density_radius_ratio,
  *  sigma_smoothing_k, branch_threshold, tracing_cosine, min_branch_size, sample_count,
  *  sample_ratio, min_sample_count, max_iterations_per_stage, convergence_tolerance,
- *  max_stages, density_weighting, recentering, attraction_weight ("l1_median" or
+ *  relaxation, max_stages, density_weighting, recentering, attraction_weight ("l1_median" or
  *  "gaussian_mean"), seed (a non-negative integer) and threads.
  *  Then the node's own: line_width and junction_size (see MarkerSizes).
  * \param[in] nh the node handle whose namespace holds the parameters (the private one, "~")

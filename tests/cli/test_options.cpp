@@ -160,6 +160,7 @@ TEST_F(CliOptions, HelpListsEveryOptionWithTheLibraryDefault)
       {"--min-samples", number(d.min_sample_count)},
       {"--max-iterations", number(d.max_iterations_per_stage)},
       {"--tolerance", d.convergence_tolerance},
+      {"--relaxation", d.relaxation},
       {"--max-stages", number(d.max_stages)},
       {"--seed", number(d.seed)},
       {"--threads", number(d.threads)},

@@ -99,13 +99,27 @@ struct Run
   bool ok = false;
 };
 
+/** The contraction of the paper, Eq. (4) as it stands (no over-relaxation), 30 iterations per
+ *  stage: the library's defaults before the relaxation. Tests of one graph rule on a scan
+ *  where that rule was seen to matter run with it, so that their scenario does not depend
+ *  on the draw the default contraction makes. */
+inline void
+paperContraction(pcl::L1MedialSkeleton<pcl::PointXYZ>& skel)
+{
+  skel.setRelaxation(1.0);
+  skel.setMaxIterationsPerStage(30);
+}
+
 inline Run
-skeletonizeShape(syn::Shape shape, const std::string& degradation, std::size_t n, std::uint64_t seed = 1)
+skeletonizeShape(syn::Shape shape, const std::string& degradation, std::size_t n, std::uint64_t seed = 1,
+                 void (*configure)(pcl::L1MedialSkeleton<pcl::PointXYZ>&) = nullptr)
 {
   Run run;
   run.truth = syn::makeShape(shape, 0);
   run.points = syn::makeScan(run.truth, n, preset(degradation), seed);
   pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+  if (configure)
+    configure(skel);
   skel.setInputCloud(toCloud(run.points));
   run.ok = skel.compute(run.skeleton);
   run.metrics = pcl::l1skeleton::evaluation::evaluate(run.skeleton, syn::toCurveSkeleton(run.truth),

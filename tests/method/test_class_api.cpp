@@ -49,6 +49,7 @@ TEST(ClassApi, SettersAndGettersArePaired)
   s.setMinSampleCount(50);
   s.setMaxIterationsPerStage(12);
   s.setConvergenceTolerance(1e-2);
+  s.setRelaxation(1.25);
   s.setMaxStages(9);
   s.setDensityWeighting(false);
   s.setRecentering(false);
@@ -70,6 +71,7 @@ TEST(ClassApi, SettersAndGettersArePaired)
   EXPECT_EQ(s.getMinSampleCount(), 50);
   EXPECT_EQ(s.getMaxIterationsPerStage(), 12);
   EXPECT_DOUBLE_EQ(s.getConvergenceTolerance(), 1e-2);
+  EXPECT_DOUBLE_EQ(s.getRelaxation(), 1.25);
   EXPECT_EQ(s.getMaxStages(), 9);
   EXPECT_FALSE(s.getDensityWeighting());
   EXPECT_FALSE(s.getRecentering());

@@ -82,8 +82,10 @@ TEST(Components, AHelixWithAStretchHiddenFromTheScannerIsOnePiece)
   // One view of the helix at this seed misses a stretch of a coil behind the one in front:
   // the skeleton comes out in two pieces whose ends, off-centre by the seen surface, did
   // not face each other. Re-centred, they do, and joinFacingPieces joins them; without it
-  // the skeleton has two components and four ends.
-  const l1test::Run run = l1test::skeletonizeShape(Shape::Helix, "missing", kPoints, 1);
+  // the skeleton has two components and four ends. (The scenario is that of the paper's
+  // contraction; the default one, over-relaxed, draws this scan otherwise.)
+  const l1test::Run run =
+      l1test::skeletonizeShape(Shape::Helix, "missing", kPoints, 1, l1test::paperContraction);
   ASSERT_TRUE(run.ok);
   EXPECT_EQ(run.metrics.components, 1);
   EXPECT_EQ(run.metrics.ends, 2);
@@ -123,8 +125,10 @@ TEST(Loops, AHelixScannedThinlyGetsNoFalseLoop)
   // On the non-uniform helix at this seed the contraction lays a chain across the gap
   // between two coils, where the scan is thin: a false loop. The data around that chain
   // run along the coils, across it (cutUnsupportedCycleChains); without the cut the
-  // skeleton has 1 loop and precision 0.881.
-  const l1test::Run run = l1test::skeletonizeShape(Shape::Helix, "nonuniform", kPoints, 0);
+  // skeleton has 1 loop and precision 0.881. (With the paper's contraction; the default
+  // one draws this scan otherwise.)
+  const l1test::Run run =
+      l1test::skeletonizeShape(Shape::Helix, "nonuniform", kPoints, 0, l1test::paperContraction);
   ASSERT_TRUE(run.ok);
   EXPECT_EQ(run.metrics.components, 1);
   EXPECT_EQ(run.metrics.loops, 0);
@@ -137,8 +141,10 @@ TEST(Loops, ACubeScannedSparselyOnOneEdgeKeepsAllItsLoops)
   // On the non-uniform cube at this seed the contraction draws no sample on one vertical
   // edge, where the scan is thinnest: its points are assigned to no node, and
   // recoverUncoveredTubes lays a chain along them. Without it the skeleton has 4 loops of
-  // 5 and coverage 0.899.
-  const l1test::Run run = l1test::skeletonizeShape(Shape::CubeWireframe, "nonuniform", kPoints, 0);
+  // 5 and coverage 0.899. (With the paper's contraction; the default one draws this scan
+  // otherwise.)
+  const l1test::Run run =
+      l1test::skeletonizeShape(Shape::CubeWireframe, "nonuniform", kPoints, 0, l1test::paperContraction);
   ASSERT_TRUE(run.ok);
   EXPECT_EQ(run.metrics.components, 1);
   EXPECT_EQ(run.metrics.loops, 5);

@@ -153,6 +153,7 @@ TEST(Coordinates, RadiusBeyondTheFloatRangeIsRefused)
   skel.setBranchThreshold(1.0 / 3.0 + 1.0 / 257.0 * (2.0 / 3.0));
   skel.setMaxStages(1);
   skel.setMaxIterationsPerStage(1);
+  skel.setRelaxation(1.0); // the paper's step, as the harness ran it when it found this
   robust::StderrCapture capture;
   const auto run = robust::runChecked(skel, cloud->size());
   const std::string printed = capture.text();

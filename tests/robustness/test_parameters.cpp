@@ -55,6 +55,9 @@ badParameters()
       {"minimum sample count ", [](Parameters& p) { p.min_sample_count = 0; }, "0"},
       {"iterations per stage ", [](Parameters& p) { p.max_iterations_per_stage = 0; }, "0"},
       {"convergence tolerance ", [](Parameters& p) { p.convergence_tolerance = -1e-3; }, "-0.001"},
+      {"relaxation ", [](Parameters& p) { p.relaxation = 0.5; }, "0.5"},
+      {"relaxation ", [](Parameters& p) { p.relaxation = 2.0; }, "2"},
+      {"relaxation ", [](Parameters& p) { p.relaxation = kNaN; }, "nan"},
       {"maximum number of stages ", [](Parameters& p) { p.max_stages = 0; }, "0"},
       {"thread count ", [](Parameters& p) { p.threads = -1; }, "-1"},
   };
@@ -71,6 +74,7 @@ TEST(Parameters, DefaultsAndBoundaryValuesAreValid)
   p.sample_ratio = 1.0;   // every point a sample
   p.tracing_cosine = -1.0;
   p.convergence_tolerance = 0.0;
+  p.relaxation = 1.0; // the paper's iteration
   p.threads = 0;
   EXPECT_EQ(p.validate(), "");
 }
@@ -130,6 +134,7 @@ TEST(Parameters, SettersReachValidation)
       [](auto& s) { s.setMinSampleCount(-1); },
       [](auto& s) { s.setMaxIterationsPerStage(-1); },
       [](auto& s) { s.setConvergenceTolerance(kNaN); },
+      [](auto& s) { s.setRelaxation(0.0); },
       [](auto& s) { s.setMaxStages(-2); },
       [](auto& s) { s.setNumberOfThreads(-4); },
   };

@@ -97,7 +97,9 @@ crowdedCylinderFixture(std::uint64_t seed)
 
 // Eq. (4) for sample i from the given iterate, in double precision over brute-force
 // neighbourhoods: the input points within h, and the other samples within h that are not
-// removed, with sigma from Eq. (2). sample_neighbors, if given, receives how many samples.
+// removed, with sigma from Eq. (2); over-relaxed by f.params.relaxation (omega): the iterate
+// is x + omega (T(x) - x), with T(x) the right-hand side of Eq. (4). sample_neighbors, if
+// given, receives how many samples.
 Eigen::Vector3d
 referenceStep(const Fixture& f, const SampleState& at, std::size_t i, double h,
               std::size_t* sample_neighbors = nullptr)
@@ -116,8 +118,9 @@ referenceStep(const Fixture& f, const SampleState& at, std::size_t i, double h,
   if (sample_neighbors)
     *sample_neighbors = si.size();
   const double sigma = pcl::l1skeleton::computeDirectionality(x, at.x, si, h).sigma;
-  return pcl::l1skeleton::contractionStep(x, f.q, f.weights, qi, qd, at.x, si, sigma, f.params.mu,
-                                          h, f.params.attraction_weight);
+  const Eigen::Vector3d t = pcl::l1skeleton::contractionStep(x, f.q, f.weights, qi, qd, at.x, si, sigma,
+                                                             f.params.mu, h, f.params.attraction_weight);
+  return x + f.params.relaxation * (t - x);
 }
 
 TEST(ContractionStage, SamplesOnACylinderMoveTowardsTheAxis)
@@ -165,7 +168,8 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
 {
   // One Jacobi step from the same iterate, recomputed with the double-precision building
   // blocks over brute-force neighbourhoods: x' = attraction + mu sigma repulsion (Eq. 4),
-  // sigma from Eq. (2), frozen and removed samples in the repulsion as the stage has them.
+  // sigma from Eq. (2), frozen and removed samples in the repulsion as the stage has them;
+  // as the paper has it (relaxation 1) and over-relaxed (the default).
   Fixture f = cylinderFixture(11);
   f.params.max_iterations_per_stage = 1;
   SampleState s = partlyFrozenSamples(f);
@@ -174,19 +178,55 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
   const SampleState before = s;
   const double h = 0.7;
   for (const auto kind : {pcl::l1skeleton::AttractionWeight::L1Median,
-                          pcl::l1skeleton::AttractionWeight::GaussianMean}) {
-    f.params.attraction_weight = kind;
-    s = before;
-    contractAtRadius(f.q, f.weights, s, h, f.params, {});
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (!before.isMoving(i)) {
-        EXPECT_EQ(s.x[i], before.x[i]);
-        continue;
+                          pcl::l1skeleton::AttractionWeight::GaussianMean})
+    for (const double omega : {1.0, 1.5, 1.9}) {
+      f.params.attraction_weight = kind;
+      f.params.relaxation = omega;
+      s = before;
+      contractAtRadius(f.q, f.weights, s, h, f.params, {});
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!before.isMoving(i)) {
+          EXPECT_EQ(s.x[i], before.x[i]);
+          continue;
+        }
+        const Eigen::Vector3d want = referenceStep(f, before, i, h);
+        EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i << " omega " << omega;
       }
-      const Eigen::Vector3d want = referenceStep(f, before, i, h);
-      EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i;
     }
-  }
+}
+
+TEST(ContractionStage, ConvergenceIsJudgedOnTheStepOfEquationFourNotOnTheRelaxedMove)
+{
+  // The tolerance is set between the mean step of Eq. (4) in the first iteration and the
+  // mean move, omega times it: the stage must stop after that iteration, since the
+  // residual of the fixed-point equation is what converges, whatever the relaxation.
+  Fixture f = cylinderFixture(14);
+  const SampleState before = partlyFrozenSamples(f);
+  const double h = 0.7;
+  f.params.relaxation = 1.0;
+  double step = 0.0;
+  int moving = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    if (before.isMoving(i)) {
+      step += (referenceStep(f, before, i, h) - before.x[i]).norm();
+      ++moving;
+    }
+  step /= moving;
+  ASSERT_GT(step, 1e-3 * h);
+  f.params.relaxation = 1.9;
+  f.params.max_iterations_per_stage = 5;
+  f.params.convergence_tolerance = 1.3 * step / h;
+  SampleState s = before;
+  EXPECT_EQ(contractAtRadius(f.q, f.weights, s, h, f.params, {}, false), 1);
+  double moved = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (before.isMoving(i))
+      moved += (s.x[i] - before.x[i]).norm();
+  EXPECT_NEAR(moved / moving, 1.9 * step, 1e-4 * h); // the move itself is over the tolerance
+  // Below the step of Eq. (4), the stage goes on.
+  f.params.convergence_tolerance = 0.7 * step / h;
+  s = before;
+  EXPECT_GT(contractAtRadius(f.q, f.weights, s, h, f.params, {}, false), 1);
 }
 
 TEST(ContractionStage, EveryIterationIsEquationFourWhileTheInputRunsAreKept)
@@ -197,6 +237,9 @@ TEST(ContractionStage, EveryIterationIsEquationFourWhileTheInputRunsAreKept)
   // before it over brute-force neighbourhoods.
   Fixture f = cylinderFixture(13);
   f.params.convergence_tolerance = 0.0;
+  // The paper's step: over-relaxed, the samples move too far per iteration here for the
+  // runs to be kept twice in a row (the relaxed step is checked in the test above).
+  f.params.relaxation = 1.0;
   SampleState s = partlyFrozenSamples(f);
   const double h = 0.7;
   // Off the surface first, where some samples move a third of h per iteration; the stage

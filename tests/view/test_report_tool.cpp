@@ -218,8 +218,8 @@ TEST(ReportTool, OneCaseAgreesWithTheLibrary)
 
 TEST(ReportTool, AMethodSeedDrawsOtherSamplesOfTheSameScans)
 {
-  // The same scan (y/clean, seed 0) skeletonized here with the method's seed 7: the report
-  // with --method-seed 7 scores that skeleton, and says which seed it used.
+  // The same scan (y/clean, seed 0) skeletonized here with the method's seed 2: the report
+  // with --method-seed 2 scores that skeleton, and says which seed it used.
   const std::string folder = freshFolder("report_method_seed");
   const std::string log = folder + "/log.txt";
   const synthetic::Centerline centerline = synthetic::makeShape(synthetic::Shape::Y, 0);
@@ -241,17 +241,17 @@ TEST(ReportTool, AMethodSeedDrawsOtherSamplesOfTheSameScans)
               0);
     return fileLines(out + "/report.md");
   };
-  const evaluation::SkeletonMetrics seed7 = metrics_with_seed(7), seed0 = metrics_with_seed(0);
+  const evaluation::SkeletonMetrics seed2 = metrics_with_seed(2), seed0 = metrics_with_seed(0);
   // The check below needs two draws that score differently.
-  ASSERT_GT(std::abs(seed7.centring_median - seed0.centring_median), 2e-3);
+  ASSERT_GT(std::abs(seed2.centring_median - seed0.centring_median), 2e-3);
 
-  const std::vector<std::string> with7 = report_row("--method-seed 7", "seed7");
-  const std::vector<std::string> row = cells(lineStartingWith(with7, "| y | clean |"));
+  const std::vector<std::string> with2 = report_row("--method-seed 2", "seed2");
+  const std::vector<std::string> row = cells(lineStartingWith(with2, "| y | clean |"));
   ASSERT_EQ(row.size(), 15u);
-  EXPECT_NEAR(number(row[3]), seed7.coverage, 5e-4 + 1e-9);
-  EXPECT_NEAR(number(row[5]), seed7.precision, 5e-4 + 1e-9);
-  EXPECT_NEAR(number(row[6]), seed7.centring_median, 5e-4 + 1e-9);
-  EXPECT_NE(lineStartingWith(with7, "3000 points per scan, seed 0, method seed 7,"), "");
+  EXPECT_NEAR(number(row[3]), seed2.coverage, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[5]), seed2.precision, 5e-4 + 1e-9);
+  EXPECT_NEAR(number(row[6]), seed2.centring_median, 5e-4 + 1e-9);
+  EXPECT_NE(lineStartingWith(with2, "3000 points per scan, seed 0, method seed 2,"), "");
 
   // Without the option the library's default draw, and no mention of a method seed.
   const std::vector<std::string> plain = report_row("", "plain");

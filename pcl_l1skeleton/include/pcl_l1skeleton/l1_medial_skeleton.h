@@ -267,7 +267,7 @@ public:
     return params_.min_sample_count;
   }
 
-  /** \brief Cap on the contraction iterations at one neighbourhood size. Default 30. */
+  /** \brief Cap on the contraction iterations at one neighbourhood size. Default 20. */
   inline void
   setMaxIterationsPerStage(int iterations)
   {
@@ -279,7 +279,8 @@ public:
     return params_.max_iterations_per_stage;
   }
 
-  /** \brief A stage ends when the mean movement per iteration is below tolerance * h. */
+  /** \brief A stage ends when the mean step of Eq. (4) per iteration is below
+   *  tolerance * h. */
   inline void
   setConvergenceTolerance(double tolerance)
   {
@@ -289,6 +290,19 @@ public:
   getConvergenceTolerance() const
   {
     return params_.convergence_tolerance;
+  }
+
+  /** \brief Over-relaxation omega in [1, 2) of the contraction step: each iteration moves a
+   *  sample omega times the step of Eq. (4). 1 is the paper's iteration. Default 1.5. */
+  inline void
+  setRelaxation(double omega)
+  {
+    params_.relaxation = omega;
+  }
+  inline double
+  getRelaxation() const
+  {
+    return params_.relaxation;
   }
 
   /** \brief Cap on the number of neighbourhood sizes. Default 60. */

@@ -66,11 +66,22 @@ struct Parameters
    *  branch and across the sparse side of a scan whatever the number of points: with 5% of
    *  20,000 points (1000), nonuniform and one-view scans lose their thin or sparse parts. */
   int min_sample_count = 2000;
-  /** \brief Cap on the contraction iterations at one neighbourhood size. */
-  int max_iterations_per_stage = 30;
-  /** \brief A stage has converged when the mean movement of the contracting samples in one
-   *  iteration falls below convergence_tolerance * h. */
+  /** \brief Cap on the contraction iterations at one neighbourhood size (20; with the
+   *  default relaxation they move the samples about as far as 30 steps of Eq. (4) do). */
+  int max_iterations_per_stage = 20;
+  /** \brief A stage has converged when the mean step of Eq. (4) over the contracting
+   *  samples (their movement in one iteration, divided by the relaxation) falls below
+   *  convergence_tolerance * h. */
   double convergence_tolerance = 1e-3;
+  /** \brief Over-relaxation omega of the contraction step, in [1, 2): each iteration moves a
+   *  sample omega times the step of Eq. (4), x^{k+1} = x^k + omega (T(x^k) - x^k), where
+   *  T(x^k) is the right-hand side of Eq. (4). The fixed points, the L1-medians of the local
+   *  neighbourhoods, are those of Eq. (4); only the way there is shorter. Eq. (4) is a
+   *  Weiszfeld (mean-shift) iteration, whose steps shrink as a sample nears its median, and
+   *  an over-relaxed Weiszfeld step with omega in [1, 2] still decreases the L1 energy
+   *  (Ostresh 1978). 1 is the paper's iteration; 1.5 (the default) moves the samples in 20
+   *  iterations as far as 30 of the paper's do (contractAtRadius). */
+  double relaxation = 1.5;
   /** \brief Cap on the number of neighbourhood sizes; the radius also never grows past the
    *  bounding-box diagonal. */
   int max_stages = 60;

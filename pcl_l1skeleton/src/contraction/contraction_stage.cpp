@@ -152,7 +152,11 @@ contractAtRadius(const Points& points,
           if (b.total > 0.0)
             y += params.mu * sigma * (b.offset / b.total);
         }
-        next[m] = y;
+        // Over-relaxed (Parameters::relaxation): the same fixed points as Eq. (4), reached
+        // in fewer iterations, since the steps of Eq. (4) shrink as a sample nears its local
+        // L1-median. The convergence test reads the step of Eq. (4) itself: the residual of
+        // its fixed-point equation, whatever the relaxation.
+        next[m] = params.relaxation == 1.0 ? y : x + params.relaxation * (y - x);
         moved[m] = (y - x).norm();
       }
     }

@@ -17,8 +17,9 @@ namespace l1skeleton
 using IterationCallback = std::function<void(int iteration)>;
 
 /** \brief Contract the moving samples at a fixed radius h by the fixed-point iteration of
- *  Eq. (4) (Section 4.1) until the mean movement falls below tolerance * h or the iteration
- *  cap is reached. The sums run in single precision over the points in cell order
+ *  Eq. (4) (Section 4.1), over-relaxed by params.relaxation (omega: a sample moves omega
+ *  times the step of Eq. (4); omega = 1 is the paper's iteration, to the bit), until the
+ *  mean step of Eq. (4) falls below tolerance * h or the iteration cap is reached. The sums run in single precision over the points in cell order
  *  (PackedCloud, packedAttraction(), packedSampleSums()); attractionTerm(), repulsionTerm()
  *  and computeDirectionality() are their double-precision references. Where the last
  *  iteration's sample neighbourhoods held more than 300 samples on average, the repulsion
@@ -33,7 +34,7 @@ using IterationCallback = std::function<void(int iteration)>;
  * \param[in] weights per input point 1/d_j (empty: no density weighting)
  * \param[in,out] samples sample positions and labels
  * \param[in] h neighbourhood radius of this stage
- * \param[in] params mu, attraction weight, iteration cap, tolerance, threads
+ * \param[in] params mu, attraction weight, relaxation, iteration cap, tolerance, threads
  * \param[in] on_iteration optional callback after each iteration
  * \param[in] thin_crowded_samples thin crowded neighbourhoods (the default); false keeps
  *            every sample moving, for tests of the sums alone
