@@ -184,7 +184,8 @@ options()
     t.push_back(integerOption("--max-iterations", "cap on the contraction iterations per stage",
                               &S::setMaxIterationsPerStage, &S::getMaxIterationsPerStage));
     t.push_back(realOption("--tolerance",
-                           "a stage ends when the mean step of Eq. (4) per iteration is below this * h",
+                           "a stage ends when the mean step of Eq. (4) per iteration is below "
+                           "this * h",
                            &S::setConvergenceTolerance, &S::getConvergenceTolerance));
     t.push_back(realOption("--relaxation",
                            "over-relaxation of the contraction step: each iteration moves a sample "

@@ -143,8 +143,8 @@ TEST(Loops, ACubeScannedSparselyOnOneEdgeKeepsAllItsLoops)
   // recoverUncoveredTubes lays a chain along them. Without it the skeleton has 4 loops of
   // 5 and coverage 0.899. (With the paper's contraction; the default one draws this scan
   // otherwise.)
-  const l1test::Run run =
-      l1test::skeletonizeShape(Shape::CubeWireframe, "nonuniform", kPoints, 0, l1test::paperContraction);
+  const l1test::Run run = l1test::skeletonizeShape(Shape::CubeWireframe, "nonuniform", kPoints, 0,
+                                                   l1test::paperContraction);
   ASSERT_TRUE(run.ok);
   EXPECT_EQ(run.metrics.components, 1);
   EXPECT_EQ(run.metrics.loops, 5);

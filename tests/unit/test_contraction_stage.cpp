@@ -118,8 +118,8 @@ referenceStep(const Fixture& f, const SampleState& at, std::size_t i, double h,
   if (sample_neighbors)
     *sample_neighbors = si.size();
   const double sigma = pcl::l1skeleton::computeDirectionality(x, at.x, si, h).sigma;
-  const Eigen::Vector3d t = pcl::l1skeleton::contractionStep(x, f.q, f.weights, qi, qd, at.x, si, sigma,
-                                                             f.params.mu, h, f.params.attraction_weight);
+  const Eigen::Vector3d t = pcl::l1skeleton::contractionStep(
+      x, f.q, f.weights, qi, qd, at.x, si, sigma, f.params.mu, h, f.params.attraction_weight);
   return x + f.params.relaxation * (t - x);
 }
 

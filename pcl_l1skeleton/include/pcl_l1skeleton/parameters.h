@@ -67,7 +67,8 @@ struct Parameters
    *  20,000 points (1000), nonuniform and one-view scans lose their thin or sparse parts. */
   int min_sample_count = 2000;
   /** \brief Cap on the contraction iterations at one neighbourhood size (20; with the
-   *  default relaxation they move the samples about as far as 30 steps of Eq. (4) do). */
+   *  default relaxation they leave the samples about as near the fixed points of Eq. (4)
+   *  as 30 plain steps do). */
   int max_iterations_per_stage = 20;
   /** \brief A stage has converged when the mean step of Eq. (4) over the contracting
    *  samples (their movement in one iteration, divided by the relaxation) falls below
@@ -79,8 +80,9 @@ struct Parameters
    *  neighbourhoods, are those of Eq. (4); only the way there is shorter. Eq. (4) is a
    *  Weiszfeld (mean-shift) iteration, whose steps shrink as a sample nears its median, and
    *  an over-relaxed Weiszfeld step with omega in [1, 2] still decreases the L1 energy
-   *  (Ostresh 1978). 1 is the paper's iteration; 1.5 (the default) moves the samples in 20
-   *  iterations as far as 30 of the paper's do (contractAtRadius). */
+   *  (Ostresh 1978). 1 is the paper's iteration; with 1.5 (the default) the mean step of
+   *  Eq. (4) after 20 iterations is about what it is after 30 of the paper's (README,
+   *  "Over-relaxation"; contractAtRadius). */
   double relaxation = 1.5;
   /** \brief Cap on the number of neighbourhood sizes; the radius also never grows past the
    *  bounding-box diagonal. */

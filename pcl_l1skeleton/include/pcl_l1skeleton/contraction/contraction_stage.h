@@ -19,7 +19,8 @@ using IterationCallback = std::function<void(int iteration)>;
 /** \brief Contract the moving samples at a fixed radius h by the fixed-point iteration of
  *  Eq. (4) (Section 4.1), over-relaxed by params.relaxation (omega: a sample moves omega
  *  times the step of Eq. (4); omega = 1 is the paper's iteration, to the bit), until the
- *  mean step of Eq. (4) falls below tolerance * h or the iteration cap is reached. The sums run in single precision over the points in cell order
+ *  mean step of Eq. (4) falls below tolerance * h or the iteration cap is reached. The
+ *  sums run in single precision over the points in cell order
  *  (PackedCloud, packedAttraction(), packedSampleSums()); attractionTerm(), repulsionTerm()
  *  and computeDirectionality() are their double-precision references. Where the last
  *  iteration's sample neighbourhoods held more than 300 samples on average, the repulsion
