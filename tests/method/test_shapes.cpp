@@ -1,7 +1,9 @@
 /*
  * Whole-method tests on synthetic scans with known centerlines: topology (components,
  * loops, junctions) and geometry (coverage of the true centerline, nodes inside the tube),
- * clean and degraded as scanners degrade data, with the library's defaults only.
+ * clean and degraded as scanners degrade data, with the library's defaults only (a test of
+ * one graph rule on the scan where it was seen to matter runs with the paper's contraction,
+ * l1test::paperContraction, which drew that scan).
  */
 #include "method_test_utils.h"
 

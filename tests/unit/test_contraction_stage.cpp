@@ -178,9 +178,9 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
   const SampleState before = s;
   const double h = 0.7;
   for (const auto kind : {pcl::l1skeleton::AttractionWeight::L1Median,
-                          pcl::l1skeleton::AttractionWeight::GaussianMean})
+                          pcl::l1skeleton::AttractionWeight::GaussianMean}) {
+    f.params.attraction_weight = kind;
     for (const double omega : {1.0, 1.5, 1.9}) {
-      f.params.attraction_weight = kind;
       f.params.relaxation = omega;
       s = before;
       contractAtRadius(f.q, f.weights, s, h, f.params, {});
@@ -193,6 +193,7 @@ TEST(ContractionStage, OneIterationIsEquationFourInDoublePrecision)
         EXPECT_LT((s.x[i] - want).norm(), 1e-5 * h) << i << " omega " << omega;
       }
     }
+  }
 }
 
 TEST(ContractionStage, ConvergenceIsJudgedOnTheStepOfEquationFourNotOnTheRelaxedMove)
