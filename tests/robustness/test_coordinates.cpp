@@ -8,6 +8,7 @@
 #include "robustness/robustness_checks.h"
 
 #include <pcl/console/print.h>
+#include <pcl/search/kdtree.h>
 
 #include <cmath>
 
@@ -33,9 +34,16 @@ tubeCloud(double scale, const Eigen::Vector3d& origin)
  *  node at most tolerance from the axis line and from the capsule's end caps, and
  *  the nodes spread over most of the length. */
 robust::Run
-expectTubeSkeleton(double scale, const Eigen::Vector3d& origin, double tolerance)
+expectTubeSkeleton(double scale, const Eigen::Vector3d& origin, double tolerance,
+                   bool inject_kdtree = false)
 {
-  auto run = runChecked(tubeCloud(scale, origin));
+  pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+  const auto cloud = tubeCloud(scale, origin);
+  skel.setInputCloud(cloud);
+  skel.setSeed(7);
+  if (inject_kdtree)
+    skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  auto run = runChecked(skel, cloud->size());
   EXPECT_TRUE(run.ok) << "scale " << scale;
   double lo = kLength * scale, hi = 0.0;
   for (const auto& p : run.skeleton.nodes) {
@@ -56,11 +64,12 @@ expectTubeSkeleton(double scale, const Eigen::Vector3d& origin, double tolerance
  *  exactly. A difference means that a constant with units (an absolute epsilon) crept in,
  *  or that something overflowed or underflowed. */
 void
-expectExactlyScaledSkeleton(int exponent)
+expectExactlyScaledSkeleton(int exponent, bool inject_kdtree = false)
 {
   const double scale = std::ldexp(1.0, exponent);
-  const auto unit = expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius);
-  const auto scaled = expectTubeSkeleton(scale, Eigen::Vector3d::Zero(), 0.5 * kRadius * scale);
+  const auto unit = expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius, inject_kdtree);
+  const auto scaled =
+      expectTubeSkeleton(scale, Eigen::Vector3d::Zero(), 0.5 * kRadius * scale, inject_kdtree);
   ASSERT_TRUE(unit.ok && scaled.ok);
   const auto& a = unit.skeleton;
   const auto& b = scaled.skeleton;
@@ -112,6 +121,57 @@ TEST(Coordinates, CloudSpanningTheFloatRange)
   if (!run.ok) {
     EXPECT_NE(printed.find("does not fit in float"), std::string::npos) << printed;
   }
+}
+
+TEST(Coordinates, InjectedSearchRefusesCloudsWhoseSquaredDistancesFloatCannotHold)
+{
+  // PCL's searches compare squared distances in float, which overflow beyond 1.8e19: over
+  // a larger cloud they find no neighbours, and near float's range the method's queries
+  // (a tube walk's guess a radius past an end) are beyond it, which PCL's assertion
+  // aborted on (fuzz_skeleton's find). Such a cloud is refused with a message that says
+  // what to do; the library's own search (CloudSpanningTheFloatRange) takes it.
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  for (const double extent : {1e19, 2.4e38, 3.4e38}) {
+    const auto cloud = tubeCloud(extent, Eigen::Vector3d(-0.5 * extent, 0.0, 0.0));
+    pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+    skel.setInputCloud(cloud);
+    skel.setSeed(7);
+    skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+    robust::StderrCapture capture;
+    const auto run = robust::runChecked(skel, cloud->size());
+    const std::string printed = capture.text();
+    EXPECT_FALSE(run.ok) << extent;
+    EXPECT_NE(printed.find("too large for the injected search method"), std::string::npos)
+        << extent << ": " << printed;
+  }
+}
+
+TEST(Coordinates, InjectedSearchOverCoincidentPointsBeyondHalfTheFloatRangeIsRefusedCleanly)
+{
+  // PCL's KdTree fails an assertion building over such a cloud (FLANN splits at
+  // (min + max) / 2, which overflows): the cloud is refused as coincident before the
+  // injected search is set up (fuzz_skeleton's corpus: crash-kdtree-coincident-points-*).
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  Cloud::Ptr cloud(new Cloud);
+  for (int i = 0; i < 100; ++i)
+    cloud->push_back(pcl::PointXYZ(3e38f, -3e38f, 1.0f));
+  pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+  skel.setInputCloud(cloud);
+  skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  robust::StderrCapture capture;
+  const auto run = robust::runChecked(skel, cloud->size());
+  const std::string printed = capture.text();
+  EXPECT_FALSE(run.ok);
+  EXPECT_NE(printed.find("all points coincide"), std::string::npos) << printed;
+}
+
+TEST(Coordinates, InjectedSearchScaledByTwoToThe58GivesTheScaledSkeleton)
+{
+  // Just inside the injected search's limit (a diagonal of 2^60): the KdTree's float
+  // squared distances still hold every neighbourhood, so the skeleton is the unit one
+  // scaled exactly, as with the library's own search.
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  expectExactlyScaledSkeleton(58, true);
 }
 
 TEST(Coordinates, RadiusBeyondTheFloatRangeIsRefused)

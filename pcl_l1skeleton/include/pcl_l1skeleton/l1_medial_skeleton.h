@@ -89,7 +89,10 @@ public:
    *  contacts), read grids of the method's own, whatever search is given.
    *  When none is given, compute() uses the library's own search: uniform grids over a
    *  double-precision copy of the points, which return exactly the same neighbours as a
-   *  KdTree and are several times faster for fixed-radius queries. */
+   *  KdTree and are several times faster for fixed-radius queries.
+   *  PCL's searches compare squared distances in float, which overflow beyond 1.8e19:
+   *  with one injected, compute() refuses a cloud whose bounding box diagonal exceeds
+   *  2^60 (about 1.2e18), which the library's own search takes. */
   inline void
   setSearchMethod(const KdTreePtr& tree)
   {

@@ -9,12 +9,19 @@
 #include <pcl/search/search.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace pcl
 {
 namespace l1skeleton
 {
+/** \brief The largest bounding box diagonal of a cloud searched through PclSearchAdapter:
+ *  2^60 (about 1.2e18). PCL's searches compare squared distances in float, which overflow
+ *  beyond sqrt(FLT_MAX), about 1.8e19: every query radius of the method (a few times its
+ *  largest neighbourhood, at most a few diagonals) must stay below that, squared. */
+constexpr double kMaxInjectedSearchExtent = 1152921504606846976.0; // 2^60
+
 /** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
  *  library's compact, shifted, double-precision copy of the used points.
  *
@@ -46,6 +53,8 @@ public:
   {
     indices.clear();
     sqr_distances.clear();
+    if (!query.allFinite()) // no point is within any distance of it; PCL would assert
+      return;
     pcl::Indices found;
     std::vector<float> d2;
     // A small margin covers the rounding of the query to float; exact distances decide.
@@ -72,7 +81,7 @@ public:
   {
     indices.clear();
     sqr_distances.clear();
-    if (k <= 0)
+    if (k <= 0 || !query.allFinite())
       return;
     pcl::Indices found;
     std::vector<float> d2;
@@ -93,11 +102,17 @@ public:
   }
 
 private:
+  /** The query in the user's frame, as float. A query beyond float's range (the method
+   *  looks a radius past the data, which may lie at the range's edge) is clamped to it:
+   *  PCL's searches assert finite queries, and as every point lies within the range, the
+   *  clamped query is no farther from any of them, so it finds a superset of the
+   *  neighbours, which the exact distances then sift. */
   PointT
   toPoint(const Eigen::Vector3d& q) const
   {
     PointT p;
-    const Eigen::Vector3d u = q + offset_;
+    constexpr double float_max = std::numeric_limits<float>::max();
+    const Eigen::Vector3d u = (q + offset_).cwiseMax(-float_max).cwiseMin(float_max);
     p.x = static_cast<float>(u.x());
     p.y = static_cast<float>(u.y());
     p.z = static_cast<float>(u.z());
