@@ -18,7 +18,9 @@
  *   [9]     sigma smoothing K, 1..16
  *   [10]    branch threshold in (1/3, 1)
  *   [11]    maximum number of stages, 1..64
- *   [12]    maximum number of iterations per stage, 1..16
+ *   [12]    low 4 bits: maximum number of iterations per stage, 1..16; high 4 bits k: the
+ *           relaxation of the contraction step, the default for k = 0, else
+ *           1 + (k - 1) / 14 * 0.99 (1, the paper's step, to 1.99)
  *   [13..]  points: 3 x float32 (NaN, inf and denormals included) or 3 x int16 / 256
  *
  * The number of points and of samples is capped so that a run stays well under a second in
@@ -199,6 +201,8 @@ LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
   skel.setBranchThreshold(1.0 / 3.0 + (h[10] + 1) / 257.0 * (2.0 / 3.0));
   skel.setMaxStages(1 + h[11] % 64);
   skel.setMaxIterationsPerStage(1 + h[12] % 16);
+  if (h[12] >> 4)
+    skel.setRelaxation(1.0 + ((h[12] >> 4) - 1) / 14.0 * 0.99);
   if (flags & kIndices) {
     // Skip every third point, and list the first one twice: repeated indices count once.
     auto indices = pcl::make_shared<pcl::Indices>();

@@ -76,12 +76,14 @@ NO_DENSITY, NO_RECENTER, GAUSSIAN, KDTREE, INT16, ORGANIZED, INDICES, EXPLICIT_H
 
 
 def header(flags, mu=0.35, ratio_byte=204, min_samples=60, seed=0, b8=112, k=5,
-           threshold=0.9, stages=60, iterations=16):
-    """The paper's defaults, except fewer samples (5%, at least 60) and iterations (16)."""
+           threshold=0.9, stages=60, iterations=16, relaxation_code=0):
+    """The paper's defaults, except fewer samples (5%, at least 60) and iterations (16), and
+    the library's relaxation (relaxation_code 0; 1 to 15 give 1 to 1.99)."""
     mu_byte = round(mu / 0.6 * 255)
     t_byte = max(0, min(255, round((threshold - 1 / 3) / (2 / 3) * 257 - 1)))
     return struct.pack("<BBBBIBBBBB", flags, mu_byte, ratio_byte, min_samples % 64, seed, b8,
-                       k - 1, t_byte, (stages - 1) % 64, (iterations - 1) % 16)
+                       k - 1, t_byte, (stages - 1) % 64,
+                       (iterations - 1) % 16 | (relaxation_code % 16) << 4)
 
 
 def as_float(points):
@@ -123,6 +125,8 @@ def skeleton_corpus():
     write(t, "three_points", header(0) + as_float([(0, 0, 0), (1, 0, 0), (0, 1, 0)]))
     write(t, "header_only", header(0))
     write(t, "invalid_mu", header(INT16, mu=0.55) + as_int16(torus(rng, 100)))
+    write(t, "helix_paper_step", header(INT16, relaxation_code=1) + as_int16(helix(rng, 336)))
+    write(t, "y_relaxation_1_99", header(INT16, seed=5, relaxation_code=15) + as_int16(y_shape(rng, 300)))
     write(t, "empty", b"")
 
 
