@@ -406,6 +406,40 @@ TEST(Recentering, EllipticTubeGivesTheGeometricMeanRadius)
   EXPECT_NEAR(node.radius, std::sqrt(ra * rb), 1e-6);
 }
 
+TEST(Recentering, TheEllipseIsFittedOnlyWhereTheCircleNearlyFits)
+{
+  // An exact elliptic tube of axis ratio 2.5 (within max_axis_ratio): its section's best
+  // circle misses by more than max_ellipse_circle_rms_ratio of its radius, so by default the
+  // ellipse is not even fitted and the node does not get the ellipse's centre and radius;
+  // without the gate the ellipse is fitted and taken, exactly.
+  const double ra = 2.5, rb = 1.0;
+  const Tube tube(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1.0, 0.0, 0.0), ra, rb);
+  const Points cloud = gridTube(tube, 2.0, 20, 64);
+  const BruteForceSearch search(cloud);
+  const Eigen::Vector3d x = tube.origin + 0.2 * tube.e1 + 0.1 * tube.e2;
+  RecenteringOptions gated;
+  const std::vector<Eigen::Vector3d> section = crossSection(cloud, x, tube.axis, ra, gated);
+  ASSERT_GE(section.size(), 64u);
+  // The scenario: the section's best circle (centred on the axis by the grid's symmetry,
+  // of the mean distance to it) misses by more than the gate.
+  double mean_radius = 0.0, squares = 0.0;
+  for (const Eigen::Vector3d& p : section)
+    mean_radius += tube.axisDistance(x + p);
+  mean_radius /= static_cast<double>(section.size());
+  for (const Eigen::Vector3d& p : section)
+    squares += std::pow(tube.axisDistance(x + p) - mean_radius, 2);
+  ASSERT_GT(std::sqrt(squares / static_cast<double>(section.size())),
+            gated.max_ellipse_circle_rms_ratio * mean_radius);
+  const RecenteredNode by_default = pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, gated);
+  EXPECT_GT(std::abs(by_default.radius - std::sqrt(ra * rb)), 0.05);
+  RecenteringOptions ungated;
+  ungated.max_ellipse_circle_rms_ratio = std::numeric_limits<double>::infinity();
+  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, ungated);
+  EXPECT_TRUE(node.moved);
+  EXPECT_LT(tube.axisDistance(node.position), 1e-6);
+  EXPECT_NEAR(node.radius, std::sqrt(ra * rb), 1e-6);
+}
+
 TEST(Recentering, FallsBackToTheCircleWhenTheEllipseIsRejected)
 {
   // An elliptic tube with the axis ratio capped below its own: the ellipse is refused and
@@ -496,12 +530,15 @@ TEST(Recentering, InvalidArgumentsLeaveTheNodeUnchanged)
   bad_noisy.max_noisy_rms_ratio = -0.1;
   RecenteringOptions bad_lack_of_fit;
   bad_lack_of_fit.max_lack_of_fit = std::numeric_limits<double>::quiet_NaN();
+  RecenteringOptions bad_ellipse_gate;
+  bad_ellipse_gate.max_ellipse_circle_rms_ratio = -0.1;
   EXPECT_FALSE(bad_slab.validate().empty());
   EXPECT_FALSE(bad_points.validate().empty());
   EXPECT_FALSE(bad_trim.validate().empty());
   EXPECT_FALSE(bad_center.validate().empty());
   EXPECT_FALSE(bad_noisy.validate().empty());
   EXPECT_FALSE(bad_lack_of_fit.validate().empty());
+  EXPECT_FALSE(bad_ellipse_gate.validate().empty());
   EXPECT_TRUE(RecenteringOptions().validate().empty());
   const RecenteredNode nodes[] = {
       pcl::l1skeleton::recenterNode(x, Eigen::Vector3d::Zero(), 1.0, cloud, search),

@@ -74,6 +74,8 @@ RecenteringOptions::validate() const
     message << "trim_factor is " << trim_factor << ", must be finite and >= 0 (0: no trimming)";
   else if (!(max_center_std_ratio >= 0.0)) // infinity allowed: no limit
     message << "max_center_std_ratio is " << max_center_std_ratio << ", must be >= 0";
+  else if (!(max_ellipse_circle_rms_ratio >= 0.0)) // infinity allowed: always fit the ellipse
+    message << "max_ellipse_circle_rms_ratio is " << max_ellipse_circle_rms_ratio << ", must be >= 0";
   else if (!(std::isfinite(max_noisy_rms_ratio) && max_noisy_rms_ratio >= 0.0))
     message << "max_noisy_rms_ratio is " << max_noisy_rms_ratio << ", must be finite and >= 0 (0: off)";
   else if (!(max_lack_of_fit >= 0.0)) // infinity allowed: no limit
@@ -169,14 +171,17 @@ recenterNode(const Eigen::Vector3d& x,
   double radius = 0.0;
   if (enough && fitCircle(section, center, radius)) {
     node.section_radius = radius;
-    Ellipse2D circle;
-    circle.center = center;
-    circle.a = circle.b = radius;
-    EllipseFitResult fit;
-    const bool converged = fitEllipseGeometric(section, circle, fit, options.max_iterations);
-    if (converged && accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms, options.max_rms_ratio))
-      return take(fit.ellipse.center, std::sqrt(fit.ellipse.a * fit.ellipse.b));
     const double circle_rms = circleRms(section, center, radius); // also the loose test's
+    if (circle_rms <= options.max_ellipse_circle_rms_ratio * radius) {
+      Ellipse2D circle;
+      circle.center = center;
+      circle.a = circle.b = radius;
+      EllipseFitResult fit;
+      const bool converged = fitEllipseGeometric(section, circle, fit, options.max_iterations);
+      if (converged &&
+          accept(fit.ellipse.center, fit.ellipse.a, fit.ellipse.b, fit.rms, options.max_rms_ratio))
+        return take(fit.ellipse.center, std::sqrt(fit.ellipse.a * fit.ellipse.b));
+    }
     if (accept(center, radius, radius, circle_rms, options.max_rms_ratio))
       return take(center, radius);
     // Both refused: once more without the points far from the circle, circle only (an

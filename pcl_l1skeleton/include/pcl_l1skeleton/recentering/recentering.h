@@ -54,6 +54,16 @@ struct RecenteringOptions
    *  scanned from one side) leaves the centre undetermined: a trimmed fit there drifts by
    *  most of a radius, and this test refuses it, as the RMS test refused the untrimmed one. */
   double max_center_std_ratio = 0.04;
+  /** \brief The ellipse is fitted only where the section's circle fits to an RMS of at most
+   *  this ratio of its radius (0.2; infinity: always). The ellipse's geometric fit
+   *  (a phase per point, each projected anew at every step) costs tens of times the
+   *  circle's, and where the circle misses by more, the noise of a thin tube or a section
+   *  over two tubes, it crawls and is refused: on the noisy 100K tree and torus and four
+   *  20K scans, 0 of the 260 ellipses fitted beyond 0.2 were accepted, against 175 of 342
+   *  below, and those 260 took half of all the ellipse fits' iterations (a quarter of the
+   *  noisy 100K tree's run). Over 8 draws of the 20K report, 347 of 384 outputs stayed bit
+   *  for bit the same and no case changed its verdict. */
+  double max_ellipse_circle_rms_ratio = 0.2;
   /** \brief Largest RMS residual, as a ratio of the radius, of a noisy circle (0.3): when no
    *  fit above is accepted, the circle of the whole cross-section is still taken when its
    *  RMS is at most this, its centre is well determined (max_center_std_ratio) and the
@@ -114,8 +124,9 @@ struct RecenteredNode
  * The input points within options.search_ratio * local_scale of x whose distance to the
  * plane P_x (through x, normal to tangent) is below options.slab_ratio * local_scale are
  * projected onto P_x. A circle is fitted to them (Taubin's algebraic fit refined by the
- * geometric fit), then an ellipse by the geometric fit of Gander, Golub and Strebel
- * started from that circle. The ellipse centre is taken when the fit converged on at least
+ * geometric fit), then, where that circle's RMS is at most
+ * options.max_ellipse_circle_rms_ratio * r, an ellipse by the geometric fit of Gander, Golub
+ * and Strebel started from that circle. The ellipse centre is taken when the fit converged on at least
  * options.min_points points with a / b <= options.max_axis_ratio, a shift |c - x| <=
  * options.max_shift_ratio * local_scale and an RMS residual <= options.max_rms_ratio * b;
  * otherwise the circle centre, under the same tests (with a = b = r). When neither is
