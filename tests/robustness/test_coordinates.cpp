@@ -67,7 +67,8 @@ void
 expectExactlyScaledSkeleton(int exponent, bool inject_kdtree = false)
 {
   const double scale = std::ldexp(1.0, exponent);
-  const auto unit = expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius, inject_kdtree);
+  const auto unit =
+      expectTubeSkeleton(1.0, Eigen::Vector3d::Zero(), 0.5 * kRadius, inject_kdtree);
   const auto scaled =
       expectTubeSkeleton(scale, Eigen::Vector3d::Zero(), 0.5 * kRadius * scale, inject_kdtree);
   ASSERT_TRUE(unit.ok && scaled.ok);

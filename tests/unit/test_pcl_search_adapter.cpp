@@ -86,7 +86,8 @@ public:
     k_sqr_distances.clear();
     const Eigen::Vector3d q = point.getVector3fMap().cast<double>();
     for (const auto j : *indices_) {
-      const double d2 = ((*input_)[static_cast<std::size_t>(j)].getVector3fMap().cast<double>() - q).squaredNorm();
+      const Eigen::Vector3d p = (*input_)[static_cast<std::size_t>(j)].getVector3fMap().cast<double>();
+      const double d2 = (p - q).squaredNorm();
       if (d2 <= radius * radius) {
         k_indices.push_back(j);
         k_sqr_distances.push_back(static_cast<float>(d2));
@@ -107,7 +108,8 @@ TEST(PclSearchAdapter, MatchesBruteForceOverTheShiftedUsedPoints)
     const UsedPoints setup(user_points, centre);
     const auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
     setup.connect(tree);
-    const PclSearchAdapter<pcl::PointXYZ> adapter(tree, setup.points, setup.compact_of_input, setup.offset);
+    const PclSearchAdapter<pcl::PointXYZ> adapter(tree, setup.points, setup.compact_of_input,
+                                                  setup.offset);
     const BruteForceSearch brute(setup.points);
     EXPECT_EQ(adapter.size(), setup.points.size());
     Random rng(seed + 10);
@@ -119,7 +121,8 @@ TEST(PclSearchAdapter, MatchesBruteForceOverTheShiftedUsedPoints)
       for (const double r : {0.01, 0.1, 0.3, 1.0, 5.0}) {
         adapter.radiusSearch(query, r, ai, ad);
         brute.radiusSearch(query, r, bi, bd);
-        ASSERT_EQ(asSortedSet(ai, ad), asSortedSet(bi, bd)) << "seed " << seed << " radius " << r;
+        ASSERT_EQ(asSortedSet(ai, ad), asSortedSet(bi, bd))
+            << "seed " << seed << " radius " << r;
       }
       for (const int k : {1, 5, 30}) {
         adapter.nearestKSearch(query, k, ai, ad);
@@ -136,12 +139,14 @@ TEST(PclSearchAdapter, QueryThatIsNotFiniteFindsNothingWithoutAsserting)
   const UsedPoints setup(user_points, Eigen::Vector3d::Zero());
   const auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   setup.connect(tree);
-  const PclSearchAdapter<pcl::PointXYZ> adapter(tree, setup.points, setup.compact_of_input, setup.offset);
+  const PclSearchAdapter<pcl::PointXYZ> adapter(tree, setup.points, setup.compact_of_input,
+                                                setup.offset);
   std::vector<int> indices{7};
   std::vector<double> distances{1.0};
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& query : {Eigen::Vector3d(nan, 0.0, 0.0), Eigen::Vector3d(0.0, inf, 0.0)}) {
+  const Eigen::Vector3d queries[] = {Eigen::Vector3d(nan, 0.0, 0.0), Eigen::Vector3d(0.0, inf, 0.0)};
+  for (const Eigen::Vector3d& query : queries) {
     adapter.radiusSearch(query, 10.0, indices, distances);
     EXPECT_TRUE(indices.empty() && distances.empty());
     indices.assign(1, 7);
@@ -163,7 +168,8 @@ TEST(PclSearchAdapter, QueryBeyondTheFloatRangeIsClampedAndFindsItsNeighbours)
   const UsedPoints setup(user_points, Eigen::Vector3d::Zero());
   const auto search = pcl::make_shared<FiniteQueriesOnly>();
   setup.connect(search);
-  const PclSearchAdapter<pcl::PointXYZ> adapter(search, setup.points, setup.compact_of_input, setup.offset);
+  const PclSearchAdapter<pcl::PointXYZ> adapter(search, setup.points, setup.compact_of_input,
+                                                setup.offset);
   const BruteForceSearch brute(setup.points);
   std::vector<int> ai, bi;
   std::vector<double> ad, bd;
@@ -173,7 +179,8 @@ TEST(PclSearchAdapter, QueryBeyondTheFloatRangeIsClampedAndFindsItsNeighbours)
     for (const double r : {0.1 * top, 0.25 * top, 0.5 * top}) {
       ASSERT_NO_THROW(adapter.radiusSearch(query, r, ai, ad));
       brute.radiusSearch(query, r, bi, bd);
-      EXPECT_EQ(asSortedSet(ai, ad), asSortedSet(bi, bd)) << "beyond " << beyond << " radius " << r;
+      EXPECT_EQ(asSortedSet(ai, ad), asSortedSet(bi, bd))
+          << "beyond " << beyond << " radius " << r;
     }
   }
   // The case is not vacuous: the widest query finds points.

@@ -430,11 +430,13 @@ TEST(Recentering, TheEllipseIsFittedOnlyWhereTheCircleNearlyFits)
     squares += std::pow(tube.axisDistance(x + p) - mean_radius, 2);
   ASSERT_GT(std::sqrt(squares / static_cast<double>(section.size())),
             gated.max_ellipse_circle_rms_ratio * mean_radius);
-  const RecenteredNode by_default = pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, gated);
+  const RecenteredNode by_default =
+      pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, gated);
   EXPECT_GT(std::abs(by_default.radius - std::sqrt(ra * rb)), 0.05);
   RecenteringOptions ungated;
   ungated.max_ellipse_circle_rms_ratio = std::numeric_limits<double>::infinity();
-  const RecenteredNode node = pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, ungated);
+  const RecenteredNode node =
+      pcl::l1skeleton::recenterNode(x, tube.axis, ra, cloud, search, ungated);
   EXPECT_TRUE(node.moved);
   EXPECT_LT(tube.axisDistance(node.position), 1e-6);
   EXPECT_NEAR(node.radius, std::sqrt(ra * rb), 1e-6);

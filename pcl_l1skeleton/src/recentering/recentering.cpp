@@ -75,7 +75,8 @@ RecenteringOptions::validate() const
   else if (!(max_center_std_ratio >= 0.0)) // infinity allowed: no limit
     message << "max_center_std_ratio is " << max_center_std_ratio << ", must be >= 0";
   else if (!(max_ellipse_circle_rms_ratio >= 0.0)) // infinity allowed: always fit the ellipse
-    message << "max_ellipse_circle_rms_ratio is " << max_ellipse_circle_rms_ratio << ", must be >= 0";
+    message << "max_ellipse_circle_rms_ratio is " << max_ellipse_circle_rms_ratio
+            << ", must be >= 0";
   else if (!(std::isfinite(max_noisy_rms_ratio) && max_noisy_rms_ratio >= 0.0))
     message << "max_noisy_rms_ratio is " << max_noisy_rms_ratio << ", must be finite and >= 0 (0: off)";
   else if (!(max_lack_of_fit >= 0.0)) // infinity allowed: no limit

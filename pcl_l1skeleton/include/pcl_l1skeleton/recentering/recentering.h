@@ -126,9 +126,10 @@ struct RecenteredNode
  * projected onto P_x. A circle is fitted to them (Taubin's algebraic fit refined by the
  * geometric fit), then, where that circle's RMS is at most
  * options.max_ellipse_circle_rms_ratio * r, an ellipse by the geometric fit of Gander, Golub
- * and Strebel started from that circle. The ellipse centre is taken when the fit converged on at least
- * options.min_points points with a / b <= options.max_axis_ratio, a shift |c - x| <=
- * options.max_shift_ratio * local_scale and an RMS residual <= options.max_rms_ratio * b;
+ * and Strebel started from that circle. The ellipse centre is taken when the fit converged
+ * on at least options.min_points points with a / b <= options.max_axis_ratio, a shift
+ * |c - x| <= options.max_shift_ratio * local_scale and an RMS residual <=
+ * options.max_rms_ratio * b;
  * otherwise the circle centre, under the same tests (with a = b = r). When neither is
  * accepted, the points far from the circle are trimmed (options.trim_factor) and the circle
  * fitted to the rest is taken under the same tests, when its centre is well determined
