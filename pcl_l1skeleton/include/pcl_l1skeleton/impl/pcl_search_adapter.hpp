@@ -18,8 +18,10 @@ namespace l1skeleton
 {
 /** \brief The largest bounding box diagonal of a cloud searched through PclSearchAdapter:
  *  2^60 (about 1.2e18). PCL's searches compare squared distances in float, which overflow
- *  beyond sqrt(FLT_MAX), about 1.8e19: every query radius of the method (a few times its
- *  largest neighbourhood, at most a few diagonals) must stay below that, squared. */
+ *  beyond sqrt(FLT_MAX), about 1.8e19, and an infinite distance is never within the radius:
+ *  below this bound the squared distance between any two points of the cloud (at most
+ *  2^120) and from any query the method makes near it (within a few diagonals) is finite,
+ *  whatever the radius. */
 constexpr double kMaxInjectedSearchExtent = 1152921504606846976.0; // 2^60
 
 /** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
