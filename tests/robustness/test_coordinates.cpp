@@ -147,23 +147,27 @@ TEST(Coordinates, InjectedSearchRefusesCloudsWhoseSquaredDistancesFloatCannotHol
   }
 }
 
-TEST(Coordinates, InjectedSearchOverCoincidentPointsBeyondHalfTheFloatRangeIsRefusedCleanly)
+TEST(Coordinates, InjectedSearchOverPointsBeyondHalfTheFloatRangeIsRefused)
 {
   // PCL's KdTree fails an assertion building over such a cloud (FLANN splits at
-  // (min + max) / 2, which overflows): the cloud is refused as coincident before the
-  // injected search is set up (fuzz_skeleton's corpus: crash-kdtree-coincident-points-*).
+  // (min + max) / 2 in float, which overflows), however small the cloud's extent:
+  // fuzz_skeleton's finds, coincident points and two points 1e-6 apart at x = 3e38
+  // (corpus: crash-kdtree-coincident-points-*, crash-kdtree-split-*).
   pcl::console::setVerbosityLevel(pcl::console::L_WARN);
-  Cloud::Ptr cloud(new Cloud);
-  for (int i = 0; i < 100; ++i)
-    cloud->push_back(pcl::PointXYZ(3e38f, -3e38f, 1.0f));
-  pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
-  skel.setInputCloud(cloud);
-  skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-  robust::StderrCapture capture;
-  const auto run = robust::runChecked(skel, cloud->size());
-  const std::string printed = capture.text();
-  EXPECT_FALSE(run.ok);
-  EXPECT_NE(printed.find("all points coincide"), std::string::npos) << printed;
+  for (const float dz : {0.0f, 9.5367432e-7f}) {
+    Cloud::Ptr cloud(new Cloud);
+    for (int i = 0; i < 100; ++i)
+      cloud->push_back(pcl::PointXYZ(3e38f, -3e38f, 1.0f + (i % 2) * dz));
+    pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+    skel.setInputCloud(cloud);
+    skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+    robust::StderrCapture capture;
+    const auto run = robust::runChecked(skel, cloud->size());
+    const std::string printed = capture.text();
+    EXPECT_FALSE(run.ok) << dz;
+    EXPECT_NE(printed.find("too large for the injected search method"), std::string::npos)
+        << dz << ": " << printed;
+  }
 }
 
 TEST(Coordinates, InjectedSearchScaledByTwoToThe58GivesTheScaledSkeleton)

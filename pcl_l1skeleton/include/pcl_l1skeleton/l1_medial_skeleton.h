@@ -90,9 +90,10 @@ public:
    *  When none is given, compute() uses the library's own search: uniform grids over a
    *  double-precision copy of the points, which return exactly the same neighbours as a
    *  KdTree and are several times faster for fixed-radius queries.
-   *  PCL's searches compare squared distances in float, which overflow beyond 1.8e19:
-   *  with one injected, compute() refuses a cloud whose bounding box diagonal exceeds
-   *  2^60 (about 1.2e18), which the library's own search takes. */
+   *  PCL's searches work in float, where squared distances overflow beyond 1.8e19 and a
+   *  KdTree's cells beyond half float's range: with one injected, compute() refuses a
+   *  cloud whose bounding box diagonal exceeds 2^60 (about 1.2e18) or whose coordinates
+   *  exceed 2^126 (about 8.5e37), which the library's own search takes. */
   inline void
   setSearchMethod(const KdTreePtr& tree)
   {

@@ -115,22 +115,26 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
   // The injected search answers over the user's cloud; without one, the library's grids
   // answer the same queries over the shifted double-precision copy, several times faster
   // for the many fixed-radius queries of the contraction (tested equal to a KdTree).
-  // A cloud whose points all coincide is refused by skeletonize() whatever the search; the
-  // injected one is not set up for it, as PCL's KdTree would fail an assertion building
-  // over such a cloud beyond half float's range (FLANN splits at (min + max) / 2).
+  // PCL's searches work in float: over a larger cloud their squared distances overflow
+  // (and they find no neighbours), and beyond half float's range the KdTree's build
+  // overflows and asserts. The library's own search works in double and takes such clouds.
   const double diagonal = (hi - lo).norm();
+  const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
   std::unique_ptr<l1skeleton::NeighborSearch> search;
-  if (tree_ && !(diagonal <= l1skeleton::kMaxInjectedSearchExtent)) {
-    PCL_ERROR("[pcl::%s::compute] The cloud's bounding box diagonal (%g) is too large for the "
-              "injected search method: PCL's searches compare squared distances in float, "
-              "which overflow beyond 1.8e19, and would find no neighbours; leave the search "
-              "method unset (the library's own search works in double) or rescale the "
-              "cloud (diagonal at most %g).\n",
-              getClassName().c_str(), diagonal, l1skeleton::kMaxInjectedSearchExtent);
+  if (tree_ && !(diagonal <= l1skeleton::kMaxInjectedSearchExtent &&
+                 magnitude <= l1skeleton::kMaxInjectedSearchCoordinate)) {
+    PCL_ERROR("[pcl::%s::compute] The cloud (bounding box diagonal %g, largest coordinate %g) "
+              "is too large for the injected search method: PCL's searches work in float, "
+              "where squared distances overflow beyond 1.8e19 and the KdTree's cells beyond "
+              "half float's range; leave the search method unset (the library's own search "
+              "works in double) or rescale the cloud (diagonal at most %g, coordinates at "
+              "most %g).\n",
+              getClassName().c_str(), diagonal, magnitude, l1skeleton::kMaxInjectedSearchExtent,
+              l1skeleton::kMaxInjectedSearchCoordinate);
     deinitCompute();
     return false;
   }
-  if (tree_ && diagonal > 0.0) {
+  if (tree_) {
     tree_->setSortedResults(false);
     tree_->setInputCloud(input_, pcl::make_shared<const pcl::Indices>(used.begin(), used.end()));
     search = std::make_unique<l1skeleton::PclSearchAdapter<PointT>>(tree_, points, compact_of_input, offset);

@@ -24,6 +24,12 @@ namespace l1skeleton
  *  whatever the radius. */
 constexpr double kMaxInjectedSearchExtent = 1152921504606846976.0; // 2^60
 
+/** \brief The largest coordinate magnitude of a cloud searched through PclSearchAdapter:
+ *  2^126 (about 8.5e37). PCL's KdTree (FLANN) splits its cells at (min + max) / 2 in float,
+ *  which overflows when both lie beyond half float's range, and then fails an assertion
+ *  (fuzz_skeleton's find: two points 1e-6 apart at x = 3e38). */
+constexpr double kMaxInjectedSearchCoordinate = 85070591730234615865843651857942052864.0; // 2^126
+
 /** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
  *  library's compact, shifted, double-precision copy of the used points.
  *
