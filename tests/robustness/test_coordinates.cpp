@@ -11,6 +11,7 @@
 #include <pcl/search/kdtree.h>
 
 #include <cmath>
+#include <string>
 
 using robust::Cloud;
 using robust::runChecked;
@@ -86,6 +87,23 @@ expectExactlyScaledSkeleton(int exponent, bool inject_kdtree = false)
   EXPECT_EQ(a.node_type, b.node_type);
   EXPECT_EQ(a.point_to_node, b.point_to_node);
 }
+/** \brief compute() with an injected KdTree over cloud must refuse it, saying why, without
+ *  reaching PCL's float search (which would find nothing or abort). */
+void
+expectInjectedSearchRefuses(const Cloud::Ptr& cloud, const std::string& label)
+{
+  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
+  pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
+  skel.setInputCloud(cloud);
+  skel.setSeed(7);
+  skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  robust::StderrCapture capture;
+  const auto run = robust::runChecked(skel, cloud->size());
+  const std::string printed = capture.text();
+  EXPECT_FALSE(run.ok) << label;
+  EXPECT_NE(printed.find("too large for the injected search method"), std::string::npos)
+      << label << ": " << printed;
+}
 } // namespace
 
 TEST(Coordinates, TubeInMicrometres)
@@ -131,20 +149,9 @@ TEST(Coordinates, InjectedSearchRefusesCloudsWhoseSquaredDistancesFloatCannotHol
   // (a tube walk's guess a radius past an end) are beyond it, which PCL's assertion
   // aborted on (fuzz_skeleton's find). Such a cloud is refused with a message that says
   // what to do; the library's own search (CloudSpanningTheFloatRange) takes it.
-  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
-  for (const double extent : {1e19, 2.4e38, 3.4e38}) {
-    const auto cloud = tubeCloud(extent, Eigen::Vector3d(-0.5 * extent, 0.0, 0.0));
-    pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
-    skel.setInputCloud(cloud);
-    skel.setSeed(7);
-    skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-    robust::StderrCapture capture;
-    const auto run = robust::runChecked(skel, cloud->size());
-    const std::string printed = capture.text();
-    EXPECT_FALSE(run.ok) << extent;
-    EXPECT_NE(printed.find("too large for the injected search method"), std::string::npos)
-        << extent << ": " << printed;
-  }
+  for (const double extent : {1e19, 2.4e38, 3.4e38})
+    expectInjectedSearchRefuses(tubeCloud(extent, Eigen::Vector3d(-0.5 * extent, 0.0, 0.0)),
+                                "extent " + std::to_string(extent));
 }
 
 TEST(Coordinates, InjectedSearchOverPointsBeyondHalfTheFloatRangeIsRefused)
@@ -153,20 +160,11 @@ TEST(Coordinates, InjectedSearchOverPointsBeyondHalfTheFloatRangeIsRefused)
   // (min + max) / 2 in float, which overflows), however small the cloud's extent:
   // fuzz_skeleton's finds, coincident points and two points 1e-6 apart at x = 3e38
   // (corpus: crash-kdtree-coincident-points-*, crash-kdtree-split-*).
-  pcl::console::setVerbosityLevel(pcl::console::L_WARN);
   for (const float dz : {0.0f, 9.5367432e-7f}) {
     Cloud::Ptr cloud(new Cloud);
     for (int i = 0; i < 100; ++i)
       cloud->push_back(pcl::PointXYZ(3e38f, -3e38f, 1.0f + (i % 2) * dz));
-    pcl::L1MedialSkeleton<pcl::PointXYZ> skel;
-    skel.setInputCloud(cloud);
-    skel.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-    robust::StderrCapture capture;
-    const auto run = robust::runChecked(skel, cloud->size());
-    const std::string printed = capture.text();
-    EXPECT_FALSE(run.ok) << dz;
-    EXPECT_NE(printed.find("too large for the injected search method"), std::string::npos)
-        << dz << ": " << printed;
+    expectInjectedSearchRefuses(cloud, "dz " + std::to_string(dz));
   }
 }
 

@@ -4,7 +4,8 @@
  * PclSearchAdapter, the bridge from a user's pcl::search::Search to the method's queries,
  * against brute force in double precision: the same neighbours and exact distances over a
  * shifted copy of the points, points outside the used set dropped, and queries the float
- * search cannot take (not finite, beyond float's range) answered without PCL's assertion.
+ * search cannot take (not finite, beyond float's range) answered without PCL's assertion;
+ * and the bounds on the clouds it can search at all, exactly at their edges.
  */
 #include <pcl_l1skeleton/impl/pcl_search_adapter.hpp>
 
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -185,5 +187,31 @@ TEST(PclSearchAdapter, QueryBeyondTheFloatRangeIsClampedAndFindsItsNeighbours)
   }
   // The case is not vacuous: the widest query finds points.
   EXPECT_FALSE(bi.empty());
+}
+
+TEST(PclSearchAdapter, CanHoldCloudsExactlyUpToItsBounds)
+{
+  using pcl::l1skeleton::injectedSearchCanHold;
+  using pcl::l1skeleton::kMaxInjectedSearchCoordinate;
+  using pcl::l1skeleton::kMaxInjectedSearchExtent;
+  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  // The diagonal: 2^60 is held, the next double above it is not, in any direction.
+  EXPECT_TRUE(injectedSearchCanHold(origin, kMaxInjectedSearchExtent * x));
+  const double above_extent = std::nextafter(kMaxInjectedSearchExtent, HUGE_VAL);
+  EXPECT_FALSE(injectedSearchCanHold(origin, above_extent * x));
+  const Eigen::Vector3d diagonal_corner = Eigen::Vector3d::Constant(0.6 * kMaxInjectedSearchExtent);
+  EXPECT_FALSE(injectedSearchCanHold(origin, diagonal_corner)); // 1.04 * 2^60 across
+  EXPECT_TRUE(injectedSearchCanHold(-0.5 * kMaxInjectedSearchExtent * x, 0.5 * kMaxInjectedSearchExtent * x));
+  // The coordinates: a tiny box at 2^126 is held, one just beyond it (or at -beyond) is not.
+  const Eigen::Vector3d at_bound = kMaxInjectedSearchCoordinate * x;
+  EXPECT_TRUE(injectedSearchCanHold(at_bound, at_bound));
+  const Eigen::Vector3d beyond = std::nextafter(kMaxInjectedSearchCoordinate, HUGE_VAL) * x;
+  EXPECT_FALSE(injectedSearchCanHold(beyond, beyond));
+  EXPECT_FALSE(injectedSearchCanHold(-beyond, -beyond));
+  // A NaN bound is never held.
+  const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_FALSE(injectedSearchCanHold(origin, nan));
+  EXPECT_FALSE(injectedSearchCanHold(nan, origin));
 }
 } // namespace

@@ -119,10 +119,9 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
   // (and they find no neighbours), and beyond half float's range the KdTree's build
   // overflows and asserts. The library's own search works in double and takes such clouds.
   const double diagonal = (hi - lo).norm();
-  const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
   std::unique_ptr<l1skeleton::NeighborSearch> search;
-  if (tree_ && !(diagonal <= l1skeleton::kMaxInjectedSearchExtent &&
-                 magnitude <= l1skeleton::kMaxInjectedSearchCoordinate)) {
+  if (tree_ && !l1skeleton::injectedSearchCanHold(lo, hi)) {
+    const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
     PCL_ERROR("[pcl::%s::compute] The cloud (bounding box diagonal %g, largest coordinate %g) "
               "is too large for the injected search method: PCL's searches work in float, "
               "where squared distances overflow beyond 1.8e19 and the KdTree's cells beyond "

@@ -8,6 +8,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/search/search.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -30,6 +31,18 @@ constexpr double kMaxInjectedSearchExtent = 1152921504606846976.0; // 2^60
  *  (fuzz_skeleton's find: two points 1e-6 apart at x = 3e38). */
 constexpr double kMaxInjectedSearchCoordinate = 85070591730234615865843651857942052864.0; // 2^126
 
+/** \brief Whether PclSearchAdapter can search a cloud of this bounding box (user frame):
+ *  its diagonal within kMaxInjectedSearchExtent and every coordinate within
+ *  kMaxInjectedSearchCoordinate. Beyond either bound PCL's float searches overflow: they
+ *  find no neighbours or their KdTree's build asserts. NaN bounds are refused. */
+inline bool
+injectedSearchCanHold(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+  const double diagonal = (hi - lo).norm();
+  const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+  return diagonal <= kMaxInjectedSearchExtent && magnitude <= kMaxInjectedSearchCoordinate;
+}
+
 /** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
  *  library's compact, shifted, double-precision copy of the used points.
  *
@@ -37,6 +50,12 @@ constexpr double kMaxInjectedSearchCoordinate = 85070591730234615865843651857942
  * coordinates for the PCL search; results are mapped to compact indices and their
  * distances recomputed in double precision, so far-from-origin clouds lose nothing the
  * float input had not already lost.
+ *
+ * The cloud must pass injectedSearchCanHold (L1MedialSkeleton::compute refuses it
+ * otherwise). Queries are not so bounded: the adapter's contract is that any query, even
+ * a non-finite one or one beyond float's range, gets the exact answer without reaching
+ * PCL's assertions. compute()'s own queries stay within a few diagonals of the data, so
+ * it relies on that only as a safety net; the adapter's unit test checks it directly.
  */
 template <typename PointT>
 class PclSearchAdapter : public NeighborSearch
