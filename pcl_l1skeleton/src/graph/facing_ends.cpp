@@ -7,11 +7,11 @@
 #include <pcl_l1skeleton/graph/piece_joins.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
+#include <pcl_l1skeleton/graph/straight_chain.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <tuple>
 
 namespace pcl
@@ -122,11 +122,12 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
   const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity(), &joins);
   if (added == 0)
     return 0;
-  const std::set<Edge> laid_out(joins.begin(), joins.end()); // replaced by chains below
+  std::vector<Edge> laid_out = joins; // replaced by chains below
+  std::sort(laid_out.begin(), laid_out.end());
   const std::vector<Edge> edges = g.edges;
   g.edges.clear();
   for (const Edge& e : edges) {
-    if (laid_out.count(e) == 0) {
+    if (!std::binary_search(laid_out.begin(), laid_out.end(), e)) {
       g.edges.push_back(e);
       continue;
     }
@@ -134,16 +135,8 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
     const Eigen::Vector3d pa = g.nodes[a], pb = g.nodes[b];
     const double ra = radius[a], rb = radius[b];
     const int segments = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / spacing)));
-    int previous = e[0];
-    for (int k = 1; k < segments; ++k) {
-      const double t = static_cast<double>(k) / segments;
-      g.nodes.push_back(pa + t * (pb - pa));
-      radius.push_back(ra + t * (rb - ra));
-      const int node = static_cast<int>(g.nodes.size()) - 1;
-      g.edges.push_back({previous, node});
-      previous = node;
-    }
-    g.edges.push_back({previous, e[1]});
+    const int last = layChainInnerNodes(g, radius, e[0], pa, ra, pb, rb, segments);
+    g.edges.push_back({last, e[1]});
   }
   normalizeEdges(g);
   return added;

@@ -6,6 +6,7 @@
 #include <pcl_l1skeleton/common/principal_axes.h>
 #include <pcl_l1skeleton/common/linked_components.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
+#include <pcl_l1skeleton/graph/straight_chain.h>
 
 #include <algorithm>
 #include <cmath>
@@ -179,17 +180,17 @@ recoverUncoveredTubes(Graph& g,
     const double length = c.t_max - c.t_min;
     const int segments = std::max(1, static_cast<int>(std::ceil(length / node_spacing)));
     const int first = static_cast<int>(g.nodes.size());
-    for (int k = 0; k <= segments; ++k) {
-      const Eigen::Vector3d x = a + (static_cast<double>(k) / segments) * (b - a);
-      g.nodes.push_back(x);
-      radius.push_back(c.tube_radius);
-      if (k > 0)
-        g.edges.push_back({first + k - 1, first + k});
-    }
+    g.nodes.push_back(a);
+    radius.push_back(c.tube_radius);
+    const int inner = layChainInnerNodes(g, radius, first, a, c.tube_radius, b, c.tube_radius, segments);
+    const int last = static_cast<int>(g.nodes.size());
+    g.nodes.push_back(b);
+    radius.push_back(c.tube_radius);
+    g.edges.push_back({inner, last});
     if (join_a >= 0)
       g.edges.push_back({join_a, first});
     if (join_b >= 0 && join_b != join_a)
-      g.edges.push_back({first + segments, join_b});
+      g.edges.push_back({last, join_b});
     ++added;
   }
   return added;
