@@ -99,15 +99,20 @@ struct Run
   bool ok = false;
 };
 
-/** The contraction of the paper, Eq. (4) as it stands (no over-relaxation), 30 iterations per
- *  stage: the library's defaults before the relaxation. Tests of one graph rule on a scan
- *  where that rule was seen to matter run with it, so that their scenario does not depend
- *  on the draw the default contraction makes. */
+/** The relaxation of Eq. (4) as it stands: each iteration moves a sample by the step itself. */
+constexpr double kPaperRelaxation = 1.0;
+/** The cap on the iterations per stage that went with it: the library's default before the
+ *  over-relaxation. */
+constexpr int kPaperIterationsPerStage = 30;
+
+/** The contraction of the paper (kPaperRelaxation, kPaperIterationsPerStage). Tests of one
+ *  graph rule on a scan where that rule was seen to matter run with it, so that their
+ *  scenario does not depend on the draw the default contraction makes. */
 inline void
 paperContraction(pcl::L1MedialSkeleton<pcl::PointXYZ>& skel)
 {
-  skel.setRelaxation(1.0);
-  skel.setMaxIterationsPerStage(30);
+  skel.setRelaxation(kPaperRelaxation);
+  skel.setMaxIterationsPerStage(kPaperIterationsPerStage);
 }
 
 inline Run
