@@ -59,15 +59,12 @@ chainAxisSupport(const Graph& graph,
  * earlier cuts left, so that a cut never disconnects the skeleton. Closed loops without a
  * junction are left alone. The interior nodes of a cut chain are left without edges.
  *
- * Measured on the 20K report's 384 cases (seeds 0-7): on the torus, the ladder and the cube
- * wireframe, clean or with every degradation, the 832 judged chains on cycles have median
- * cosines of 0.735 or more (95% of them above 0.978), and none is cut; on the other shapes,
- * which have no hole, 8 of 68 judged chains on (false) loops are cut, with medians of 0.05
- * to 0.56: chains across the non-uniform helix's coils, a figure's and a tree's limbs. The
- * false loops whose chains lie along the data (medians up to 0.97) stay. (Measured before the
- * quarter rule. Later defaults, over seeds 0-6, cut 5 chains without it: the two with 4% and
- * 5% of their probes judged were a ladder's rung, a true hole, and a figure's limb; those of the
- * helix and the tree had 30% to 86%.)
+ * Why 0.6 and a quarter (the 20K report's 384 cases, seeds 0-7): the 832 judged chains on
+ * the true holes of the torus, the ladder and the cube had median cosines of 0.735 or more
+ * (95% above 0.978) and none is cut, while the chains cut on false loops (across the
+ * non-uniform helix's coils, a figure's or a tree's limbs) had 0.05 to 0.56; false loops
+ * along the data (medians up to 0.97) stay. Without the quarter, chains with 4% or 5% of
+ * their probes judged were cut, among them a ladder's rung, a true hole.
  * \param[in,out] graph the skeleton
  * \param[in] radius local radius per node
  * \param[in] points the input points Q
