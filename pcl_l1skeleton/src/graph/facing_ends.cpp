@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 namespace pcl
 {
@@ -122,12 +123,11 @@ joinFacingPieces(Graph& g, std::vector<double>& radius, double h, double spacing
   const int added = joinFacingEnds(g, scales, std::numeric_limits<double>::infinity(), &joins);
   if (added == 0)
     return 0;
-  std::vector<Edge> laid_out = joins; // replaced by chains below
-  std::sort(laid_out.begin(), laid_out.end());
-  const std::vector<Edge> edges = g.edges;
+  std::sort(joins.begin(), joins.end()); // replaced by chains below
+  const std::vector<Edge> edges = std::move(g.edges);
   g.edges.clear();
   for (const Edge& e : edges) {
-    if (!std::binary_search(laid_out.begin(), laid_out.end(), e)) {
+    if (!std::binary_search(joins.begin(), joins.end(), e)) {
       g.edges.push_back(e);
       continue;
     }

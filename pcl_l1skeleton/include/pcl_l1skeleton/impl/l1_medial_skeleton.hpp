@@ -121,14 +121,14 @@ L1MedialSkeleton<PointT>::compute(CurveSkeleton& skeleton)
   const double diagonal = (hi - lo).norm();
   std::unique_ptr<l1skeleton::NeighborSearch> search;
   if (tree_ && !l1skeleton::injectedSearchCanHold(lo, hi)) {
-    const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
     PCL_ERROR("[pcl::%s::compute] The cloud (bounding box diagonal %g, largest coordinate %g) "
               "is too large for the injected search method: PCL's searches work in float, "
               "where squared distances overflow beyond 1.8e19 and the KdTree's cells beyond "
               "half float's range; leave the search method unset (the library's own search "
               "works in double) or rescale the cloud (diagonal at most %g, coordinates at "
               "most %g).\n",
-              getClassName().c_str(), diagonal, magnitude, l1skeleton::kMaxInjectedSearchExtent,
+              getClassName().c_str(), diagonal, l1skeleton::largestCoordinate(lo, hi),
+              l1skeleton::kMaxInjectedSearchExtent,
               l1skeleton::kMaxInjectedSearchCoordinate);
     deinitCompute();
     return false;

@@ -31,6 +31,13 @@ constexpr double kMaxInjectedSearchExtent = 1152921504606846976.0; // 2^60
  *  (fuzz_skeleton's find: two points 1e-6 apart at x = 3e38). */
 constexpr double kMaxInjectedSearchCoordinate = 85070591730234615865843651857942052864.0; // 2^126
 
+/** \brief The largest coordinate magnitude of a bounding box [lo, hi]. */
+inline double
+largestCoordinate(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+  return std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+}
+
 /** \brief Whether PclSearchAdapter can search a cloud of this bounding box (user frame):
  *  its diagonal within kMaxInjectedSearchExtent and every coordinate within
  *  kMaxInjectedSearchCoordinate. Beyond either bound PCL's float searches overflow: they
@@ -38,9 +45,8 @@ constexpr double kMaxInjectedSearchCoordinate = 85070591730234615865843651857942
 inline bool
 injectedSearchCanHold(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
 {
-  const double diagonal = (hi - lo).norm();
-  const double magnitude = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
-  return diagonal <= kMaxInjectedSearchExtent && magnitude <= kMaxInjectedSearchCoordinate;
+  return (hi - lo).norm() <= kMaxInjectedSearchExtent &&
+         largestCoordinate(lo, hi) <= kMaxInjectedSearchCoordinate;
 }
 
 /** \brief Adapts a pcl::search::Search over the user's cloud to NeighborSearch over the
