@@ -57,12 +57,9 @@ struct RecenteringOptions
   /** \brief The ellipse is fitted only where the section's circle fits to an RMS of at most
    *  this ratio of its radius (0.2; infinity: always). The ellipse's geometric fit
    *  (a phase per point, each projected anew at every step) costs tens of times the
-   *  circle's, and where the circle misses by more, the noise of a thin tube or a section
-   *  over two tubes, it crawls and is refused: on the noisy 100K tree and torus and four
-   *  20K scans, 0 of the 260 ellipses fitted beyond 0.2 were accepted, against 175 of 342
-   *  below, and those 260 took half of all the ellipse fits' iterations (a quarter of the
-   *  noisy 100K tree's run). Over 8 draws of the 20K report, 347 of 384 outputs stayed bit
-   *  for bit the same and no case changed its verdict. */
+   *  circle's, and where the circle misses by more (the noise of a thin tube, a section
+   *  over two tubes) it crawls and is refused: none of the 260 such fits measured on the
+   *  noisy scans was accepted (the README gives the figures). */
   double max_ellipse_circle_rms_ratio = 0.2;
   /** \brief Largest RMS residual, as a ratio of the radius, of a noisy circle (0.3): when no
    *  fit above is accepted, the circle of the whole cross-section is still taken when its
