@@ -1,6 +1,7 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
+#include <pcl_l1skeleton/common/cell_division.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 
 #include <algorithm>
@@ -22,20 +23,6 @@ constexpr std::int64_t kDenseCellsConstant = 1 << 16;
 // Cell coordinates are clamped to this range so that keys never overflow.
 constexpr std::int64_t kMaxCellCoordinate = (std::int64_t{1} << 20) - 1;
 
-/** floor(x) as an integer, clamped to [lo, hi] (x NaN: lo). The same as clamping
- *  std::floor(x), without the library call that baseline x86-64 (no SSE4.1 rounding) makes
- *  of it: a query computes about fifty of them, one pair per row of cells. The clamp also
- *  keeps the conversion defined for a huge or infinite x. */
-inline std::int64_t
-clampedFloor(double x, std::int64_t lo, std::int64_t hi)
-{
-  if (!(x >= static_cast<double>(lo)))
-    return lo;
-  if (!(x < static_cast<double>(hi)))
-    return hi;
-  const auto i = static_cast<std::int64_t>(x); // toward zero; x >= lo >= -2^53 here
-  return static_cast<double>(i) > x ? i - 1 : i;
-}
 } // namespace
 
 void
@@ -96,6 +83,7 @@ UniformGrid::index(double cell_size, bool keep_coordinates)
     while ((hi[axis] - lo[axis]) / cell_ >= static_cast<double>(kMaxCellCoordinate))
       cell_ *= 2.0;
   origin_ = lo;
+  division_ = CellDivision(cell_);
   for (int axis = 0; axis < 3; ++axis)
     dims_[axis] = static_cast<std::int64_t>(std::floor((hi[axis] - lo[axis]) / cell_)) + 1;
 
@@ -111,9 +99,7 @@ UniformGrid::index(double cell_size, bool keep_coordinates)
       continue;
     std::int64_t c[3];
     for (int axis = 0; axis < 3; ++axis)
-      c[axis] = std::min<std::int64_t>(
-          dims_[axis] - 1,
-          std::max<std::int64_t>(0, static_cast<std::int64_t>((p[axis] - origin_[axis]) / cell_)));
+      c[axis] = division_.cellOf(p[axis] - origin_[axis], 0, dims_[axis] - 1);
     key_of[i] = cellKey(c[0], c[1], c[2]);
   }
 
@@ -187,12 +173,13 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
   const double r2 = radius * radius;
   std::int64_t lo[3], hi[3];
   for (int axis = 0; axis < 3; ++axis) {
-    const double a = (query[axis] - radius - origin_[axis]) / cell_;
-    const double b = (query[axis] + radius - origin_[axis]) / cell_;
-    if (b < 0.0 || a >= static_cast<double>(dims_[axis]))
+    // Cells -1 and dims stand for all those before and after the grid.
+    const std::int64_t a = division_.cellOf(query[axis] - radius - origin_[axis], -1, dims_[axis]);
+    const std::int64_t b = division_.cellOf(query[axis] + radius - origin_[axis], -1, dims_[axis]);
+    if (b < 0 || a >= dims_[axis])
       return; // the ball misses the grid
-    lo[axis] = clampedFloor(a, 0, dims_[axis] - 1);
-    hi[axis] = clampedFloor(b, 0, dims_[axis] - 1);
+    lo[axis] = std::max<std::int64_t>(a, 0);
+    hi[axis] = std::min<std::int64_t>(b, dims_[axis] - 1);
   }
   const double rows = static_cast<double>(hi[1] - lo[1] + 1) * static_cast<double>(hi[2] - lo[2] + 1);
   if (hashed_ && rows > static_cast<double>(keys_.size())) {
@@ -219,6 +206,9 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
     const double g = std::max({below, above, 0.0});
     return g * g;
   };
+  const double qx = query[0] - origin_[0];
+  // Every x-coordinate of a row below lies within radius of qx.
+  const double margin = division_.marginFor(std::abs(qx) + radius);
   for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
     const double gz = gap2(2, z);
     if (gz > r2)
@@ -231,10 +221,9 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
       if (gyz > r2)
         continue;
       const double half = std::sqrt(r2 - gyz);
-      const double qx = query[0] - origin_[0];
       // x0 may pass hi and x1 fall below lo by one cell: the row then misses the ball.
-      const std::int64_t x0 = clampedFloor((qx - half) / cell_, lo[0], hi[0] + 1);
-      const std::int64_t x1 = clampedFloor((qx + half) / cell_, lo[0] - 1, hi[0]);
+      const std::int64_t x0 = division_.cellOf(qx - half, lo[0], hi[0] + 1, margin);
+      const std::int64_t x1 = division_.cellOf(qx + half, lo[0] - 1, hi[0], margin);
       if (x0 > x1)
         continue;
       const auto range = rowRange(x0, x1, y, z);

@@ -3,6 +3,7 @@
  */
 #pragma once
 
+#include <pcl_l1skeleton/common/cell_division.h>
 #include <pcl_l1skeleton/common/neighbor_search.h>
 
 #include <array>
@@ -161,6 +162,7 @@ private:
   Points owned_;                 // the copy made by build()
   const Points* pts_ = nullptr;  // the points indexed: owned_ or the caller's
   double cell_ = 1.0;
+  CellDivision division_{1.0}; // x / cell_ for the cell of a coordinate
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d lo_ = Eigen::Vector3d::Ones(), hi_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {0, 0, 0};
