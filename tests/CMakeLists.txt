@@ -47,7 +47,8 @@ endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 pcl_l1skeleton_add_tests(unit pcl_l1skeleton)
-pcl_l1skeleton_add_tests(io pcl_l1skeleton_io)
+# PCL io: PCL's PCD reader, writer and LZF compressor, the references of our own.
+pcl_l1skeleton_add_tests(io pcl_l1skeleton_io ${PCL_IO_LIBRARIES})
 pcl_l1skeleton_add_tests(synthetic pcl_l1skeleton_synthetic)
 pcl_l1skeleton_add_tests(method pcl_l1skeleton pcl_l1skeleton_synthetic pcl_l1skeleton_evaluation pcl_l1skeleton_io)
 pcl_l1skeleton_add_tests(cli pcl_l1skeleton_synthetic pcl_l1skeleton_io)
