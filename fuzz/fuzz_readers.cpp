@@ -7,12 +7,10 @@
  * message.
  *
  * Input layout: the first byte picks the format, ('0' + k) selecting the k-th of pcd, ply,
- * xyz, txt, csv (any byte works, modulo 5); the rest is the content of the file. PCD goes
- * through a temporary file, as PCL reads PCD from files only.
+ * xyz, txt, csv (any byte works, modulo 5); the rest is the content of the file, PCD
+ * included (the library decodes PCD itself, LZF-compressed data too, in memory).
  */
 #include <pcl_l1skeleton/io/cloud_io.h>
-
-#include <pcl/console/print.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -33,12 +31,6 @@ fail(const char* what, const std::string& extension, const std::string& error)
 extern "C" int
 LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  // PCL's own reader complains on stderr about every malformed PCD: keep the log readable.
-  static const bool quiet = [] {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return true;
-  }();
-  (void)quiet;
   if (size == 0)
     return 0;
   static const char* const kExtensions[5] = {"pcd", "ply", "xyz", "txt", "csv"};

@@ -1,7 +1,7 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  * The PCD reader: PCL's encodings, non-float coordinates, and corrupt headers that must
- * be refused before PCL sees them.
+ * be refused before any data is decoded (test_pcd_against_pcl compares it with PCL's).
  */
 #include "io/io_test_utils.h"
 

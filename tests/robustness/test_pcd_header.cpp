@@ -1,14 +1,13 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
-// PCD headers that PCL 1.13 reads differently from the library's own check, found by
-// fuzz_readers: PCL would then work on a layout nobody checked, and with no field at all
-// read out of bounds (pcl::getFieldsList) or dereference null. Each must be refused with a
-// message before PCL sees the file.
+// PCD headers that PCL 1.13 reads differently from the library's own parser, found by
+// fuzz_readers when the library still decoded the data with PCL: PCL would work on a layout
+// nobody checked, and with no field at all read out of bounds (pcl::getFieldsList) or
+// dereference null. The library now decodes PCD itself, and still refuses each with a
+// message, so that it never reads other points from a file than PCL does.
 
 #include <pcl_l1skeleton/io/cloud_io.h>
-
-#include <pcl/console/print.h>
 
 #include <gtest/gtest.h>
 
@@ -47,7 +46,6 @@ TEST(PcdHeader, AValidFileIsRead)
 
 TEST(PcdHeader, KeywordAfterDataIsRefused)
 {
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   // The fuzzer's find: COLUMNS without names right after DATA leaves PCL with no field.
   expectRefused(kHead + "DATA ascii\nCOLUMNS\n1 2 3\n4 5 6\n", "'COLUMNS' line follows the DATA");
   // PCL compares prefixes, skips comments and empty lines, and trims blanks first.
@@ -64,7 +62,6 @@ TEST(PcdHeader, LineOfBlanksInTheHeaderIsRefused)
   // PCL skips empty lines but stops its header at a line of blanks: it would then read the
   // file with no field and no point (the fuzzer's second find: a null dereference in
   // pcl::PCDReader::read).
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   expectRefused("# comment\n  \n" + kHead + "DATA ascii\n1 2 3\n4 5 6\n", "line of blanks");
   expectRefused("VERSION 0.7\r\n\r\n" + kHead + "DATA ascii\n1 2 3\n4 5 6\n", "line of blanks");
   // An empty line is fine for both.
@@ -79,7 +76,6 @@ TEST(PcdHeader, NoPointMeansNoDecoding)
 {
   // No WIDTH and no POINTS: no point. The compressed block claims 471 MB uncompressed, which
   // PCL would allocate (the fuzzer's third find, an out-of-memory).
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const std::string block = std::string("\x4b\x00\x00\x00\x48\x1c\x1c\x1c", 8) + std::string(75, '\x1c');
   const auto peakKilobytes = [] {
     rusage usage{};
@@ -93,7 +89,6 @@ TEST(PcdHeader, NoPointMeansNoDecoding)
 
 TEST(PcdHeader, RepeatedKeywordIsRefused)
 {
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   // PCL would keep the three SIZE entries for four fields and read the fourth past its end.
   expectRefused("VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nFIELDS x y z w\n"
                 "COUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3 4\n",

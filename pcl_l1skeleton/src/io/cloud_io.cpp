@@ -6,9 +6,7 @@
 #include <pcl_l1skeleton/io/cloud_io.h>
 #include <pcl_l1skeleton/io/file_bytes.h>
 
-#include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -57,37 +55,11 @@ parseInMemory(const std::string& bytes,
               pcl::PointCloud<pcl::PointXYZ>& cloud,
               std::string& error)
 {
+  if (format == CloudFormat::Pcd)
+    return readPcdBuffer(bytes, cloud, error);
   if (format == CloudFormat::Ply)
     return readPlyCloud(bytes, cloud, error);
   return readTextCloud(bytes, cloud, error);
-}
-
-/** PCL reads PCD from files only: the buffer goes through a uniquely named file. */
-bool
-readPcdBuffer(const std::string& bytes, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
-{
-  static std::atomic<unsigned long long> counter{0};
-  std::error_code ec;
-  const fs::path folder = fs::temp_directory_path(ec);
-  if (ec) {
-    error = "no temporary folder for the PCD buffer: " + ec.message();
-    return false;
-  }
-  const std::string name = "pcl_l1skeleton_buffer_" + std::to_string(counter++) + ".pcd";
-  const std::string path = temporaryPathFor((folder / name).string());
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (out.fail()) {
-      fs::remove(path, ec);
-      error = "cannot write the temporary file '" + path + "' for the PCD buffer";
-      return false;
-    }
-  }
-  const bool ok = readPcdCloud(path, cloud, error);
-  fs::remove(path, ec);
-  return ok;
 }
 
 } // namespace
@@ -115,20 +87,11 @@ readPointCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
     error = unknownExtension(path, extension);
     return false;
   }
+  std::string bytes;
+  if (!readFileBytes(path, bytes, error))
+    return false;
   std::string format_error;
-  bool ok = false;
-  if (format == CloudFormat::Pcd) {
-    if (!checkRegularFile(path, error))
-      return false;
-    ok = readPcdCloud(path, cloud, format_error);
-  }
-  else {
-    std::string bytes;
-    if (!readFileBytes(path, bytes, error))
-      return false;
-    ok = parseInMemory(bytes, format, cloud, format_error);
-  }
-  if (!ok) {
+  if (!parseInMemory(bytes, format, cloud, format_error)) {
     error = path + ": " + format_error;
     cloud.clear();
     return false;
@@ -158,8 +121,7 @@ readPointCloudFromBuffer(const std::string& bytes,
     return false;
   }
   std::string format_error;
-  const bool ok = format == CloudFormat::Pcd ? readPcdBuffer(bytes, cloud, format_error)
-                                             : parseInMemory(bytes, format, cloud, format_error);
+  const bool ok = parseInMemory(bytes, format, cloud, format_error);
   if (!ok) {
     error = "<buffer>: " + format_error;
     cloud.clear();
@@ -189,10 +151,10 @@ writePointCloud(const std::string& path,
   }
   switch (format) {
   case CloudFormat::Pcd:
-    return writeFileAtomically(
+    return writeStreamAtomically(
         path,
-        [&cloud](const std::string& temporary, std::string& write_error) {
-          return writePcdCloud(temporary, cloud, write_error);
+        [&cloud](std::ostream& out, std::string& write_error) {
+          return writePcdCloud(out, cloud, write_error);
         },
         error);
   case CloudFormat::Ply:

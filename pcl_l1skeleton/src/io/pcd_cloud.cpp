@@ -1,20 +1,25 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
+ *
+ * PCD decoded and written here rather than by PCL io: libpcl_io links VTK, OpenNI, pcap and
+ * libusb, whose loading alone costs every run of the tools some 27 ms, for two functions.
  */
+#include "pcd_header.h"
+
 #include <pcl_l1skeleton/io/cloud_formats.h>
+#include <pcl_l1skeleton/io/lzf_decompress.h>
 #include <pcl_l1skeleton/io/text_utils.h>
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/conversions.h>
-#include <pcl/io/pcd_io.h>
-
-#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <system_error>
 #include <vector>
 
 namespace pcl
@@ -25,270 +30,18 @@ namespace io
 {
 namespace
 {
-/** What a PCD header promises about the data that follows it. */
-struct PcdLayout
+/** Where the values of one coordinate are in a binary block: the first element of the
+ *  field of point i is at base + i * stride. */
+struct Column
 {
-  std::uint64_t point_step = 0;   //!< bytes per point in the binary encodings
-  std::uint64_t values = 0;       //!< numbers per point (sum of the COUNTs)
-  std::uint64_t points = 0;       //!< WIDTH x HEIGHT
-  std::string data;               //!< ascii, binary or binary_compressed
-  std::uint64_t data_offset = 0;  //!< first byte after the DATA line
+  const pcd::Field* field = nullptr;
+  const std::uint8_t* base = nullptr;
+  std::size_t stride = 0;
 };
 
 bool
-parseCounts(const std::vector<std::string_view>& words,
-            std::size_t expected,
-            std::vector<std::uint64_t>& values,
-            const std::string& keyword,
-            std::string& error)
+readNumber(const std::uint8_t* at, const pcd::Field& field, double& value)
 {
-  if (words.size() != expected + 1) {
-    error = "PCD header: " + keyword + " has " + std::to_string(words.size() - 1) +
-            " entries for " + std::to_string(expected) + " FIELDS";
-    return false;
-  }
-  values.clear();
-  for (std::size_t i = 1; i < words.size(); ++i) {
-    std::uint64_t value = 0;
-    if (!parseUnsigned(words[i], value) || value == 0 || value > (1u << 20)) {
-      error = "PCD header: bad " + keyword + " entry '" + excerpt(words[i]) + "'";
-      return false;
-    }
-    values.push_back(value);
-  }
-  return true;
-}
-
-/** PCL's header parser does not stop at the DATA line: it goes on reading lines as header
- *  while they are empty, comments or start with one of its keywords (it compares prefixes:
- *  "FIELDSx" is FIELDS). A keyword there, in ASCII data or in the first bytes of binary
- *  data, would give PCL another layout than the one checked here; a FIELDS or COLUMNS line
- *  without names even makes PCL 1.13 read past its (empty) field list
- *  (pcl::getFieldsList). Such files are refused. */
-bool
-checkNoHeaderAfterData(std::string_view bytes, std::size_t pos, std::string& error)
-{
-  static const char* const keywords[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",
-                                         "TYPE",    "COUNT",  "WIDTH",     "HEIGHT",
-                                         "POINTS",  "DATA",   "VIEWPOINT"};
-  // PCL trims with the C locale's isspace and reads the first word with operator>>.
-  constexpr std::string_view blanks = " \t\r\n\v\f";
-  while (pos < bytes.size()) {
-    const std::size_t newline = bytes.find('\n', pos);
-    const std::string_view line =
-        bytes.substr(pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
-    pos = newline == std::string_view::npos ? bytes.size() : newline + 1;
-    if (line.empty())
-      continue; // PCL skips it and reads on
-    const std::size_t begin = line.find_first_not_of(blanks);
-    if (begin == std::string_view::npos)
-      return true; // a blank line: PCL stops here
-    const std::string_view rest = line.substr(begin);
-    if (rest.front() == '#')
-      continue; // a comment: PCL skips it and reads on
-    for (const char* keyword : keywords)
-      if (rest.substr(0, std::strlen(keyword)) == keyword) {
-        error = "PCD: a '" + std::string(keyword) + "' line follows the DATA line, which PCL would "
-                "read as header";
-        return false;
-      }
-    return true; // data: PCL stops here
-  }
-  return true;
-}
-
-/** Parses the header the way PCL does, but checks every count: PCL sizes its buffers from
- *  the header alone and maps the file, so a corrupt header could make it allocate without
- *  bound or read past the end of the file. */
-bool
-parsePcdHeader(std::string_view bytes, PcdLayout& layout, std::string& error)
-{
-  std::size_t fields = 0;
-  std::vector<std::uint64_t> sizes, counts;
-  std::vector<char> types;
-  std::uint64_t width = 0, height = 1, points = 0;
-  bool has_width = false, has_points = false;
-  std::vector<std::string> seen;
-  std::size_t pos = 0;
-  for (std::size_t line_number = 1;; ++line_number) {
-    const std::size_t newline = bytes.find('\n', pos);
-    if (newline == std::string_view::npos) {
-      error = "PCD header: no DATA line";
-      return false;
-    }
-    const std::string_view line = bytes.substr(pos, newline - pos);
-    const std::vector<std::string_view> words = splitWords(line);
-    pos = newline + 1;
-    const std::string where = "PCD header line " + std::to_string(line_number) + ": ";
-    if (line.empty())
-      continue;
-    // PCL skips empty lines but ends its header at a line of blanks ("\r" included), and
-    // would then read the file without fields.
-    if (words.empty()) {
-      error = where + "a line of blanks before the DATA line";
-      return false;
-    }
-    if (words.front().front() == '#')
-      continue;
-    const std::string keyword(words.front());
-    if (keyword == "VERSION" || keyword == "VIEWPOINT")
-      continue;
-    // PCL keeps the SIZE and TYPE of a first FIELDS line when a second one changes the
-    // number of fields, and then indexes them past their end: each keyword once.
-    const std::string once = keyword == "COLUMNS" ? "FIELDS" : keyword;
-    if (std::find(seen.begin(), seen.end(), once) != seen.end()) {
-      error = where + keyword + " appears twice";
-      return false;
-    }
-    seen.push_back(once);
-    if (keyword == "FIELDS" || keyword == "COLUMNS") {
-      fields = words.size() - 1;
-      if (fields == 0) {
-        error = where + "FIELDS is empty";
-        return false;
-      }
-      sizes.assign(fields, 4);
-      types.assign(fields, 'F');
-      counts.assign(fields, 1);
-    }
-    else if (keyword == "SIZE") {
-      if (!parseCounts(words, fields, sizes, keyword, error))
-        return false;
-    }
-    else if (keyword == "COUNT") {
-      if (!parseCounts(words, fields, counts, keyword, error))
-        return false;
-    }
-    else if (keyword == "TYPE") {
-      if (words.size() != fields + 1) {
-        error = where + "TYPE does not have one entry per field";
-        return false;
-      }
-      for (std::size_t i = 0; i < fields; ++i) {
-        const std::string_view type = words[i + 1];
-        if (type.size() != 1 || (type[0] != 'F' && type[0] != 'I' && type[0] != 'U')) {
-          error = where + "unknown TYPE '" + excerpt(type) + "'";
-          return false;
-        }
-        types[i] = type[0];
-      }
-    }
-    else if (keyword == "WIDTH" || keyword == "HEIGHT" || keyword == "POINTS") {
-      std::uint64_t value = 0;
-      if (words.size() != 2 || !parseUnsigned(words[1], value) || value > 0xffffffffu) {
-        error = where + "bad " + keyword + " value";
-        return false;
-      }
-      if (keyword == "WIDTH") {
-        width = value;
-        has_width = true;
-      }
-      else if (keyword == "HEIGHT")
-        height = value;
-      else {
-        points = value;
-        has_points = true;
-      }
-    }
-    else if (keyword == "DATA") {
-      if (words.size() != 2 ||
-          (words[1] != "ascii" && words[1] != "binary" && words[1] != "binary_compressed")) {
-        error = where + "DATA must be ascii, binary or binary_compressed";
-        return false;
-      }
-      layout.data = std::string(words[1]);
-      layout.data_offset = pos;
-      if (!checkNoHeaderAfterData(bytes, pos, error))
-        return false;
-      break;
-    }
-    else {
-      error = where + "unknown keyword '" + excerpt(keyword) + "'";
-      return false;
-    }
-  }
-  if (fields == 0) {
-    error = "PCD header: no FIELDS line";
-    return false;
-  }
-  for (std::size_t i = 0; i < fields; ++i) {
-    const std::uint64_t size = sizes[i];
-    const bool valid = types[i] == 'F' ? (size == 4 || size == 8)
-                                       : (size == 1 || size == 2 || size == 4 || size == 8);
-    if (!valid) {
-      error = "PCD header: field " + std::to_string(i) + " has TYPE " + types[i] + " of SIZE " +
-              std::to_string(size);
-      return false;
-    }
-    layout.point_step += size * counts[i]; // both bounded by 2^20: no overflow
-    layout.values += counts[i];
-  }
-  if (!has_width)
-    width = has_points ? points : 0;
-  layout.points = width * height; // both < 2^32: no overflow
-  if (has_points && points != layout.points) {
-    error = "PCD header: WIDTH x HEIGHT (" + std::to_string(layout.points) +
-            ") differs from POINTS (" + std::to_string(points) + ")";
-    return false;
-  }
-  return true;
-}
-
-/** The data must be able to hold what the header promises. */
-bool
-checkPcdDataSize(std::string_view header_bytes,
-                 std::uint64_t file_size,
-                 const PcdLayout& layout,
-                 std::string& error)
-{
-  // PCL sizes its buffer with 32-bit arithmetic: larger data would wrap around.
-  if (layout.points > 0xffffffffu / layout.point_step) {
-    error = "PCD too large: " + std::to_string(layout.points) + " points of " +
-            std::to_string(layout.point_step) + " bytes exceed the 4 GiB that PCL reads";
-    return false;
-  }
-  const std::uint64_t data_size = file_size - layout.data_offset;
-  const std::string promise = std::to_string(layout.points) + " points of " +
-                              std::to_string(layout.point_step) + " bytes";
-  if (layout.data == "binary") {
-    if (layout.points > data_size / layout.point_step) {
-      error = "truncated PCD: the header promises " + promise + " but only " +
-              std::to_string(data_size) + " bytes of data follow";
-      return false;
-    }
-  }
-  else if (layout.data == "binary_compressed") {
-    if (layout.points == 0)
-      return true;
-    if (data_size < 8 || header_bytes.size() < layout.data_offset + 8) {
-      error = "truncated PCD: no compressed data sizes after the header";
-      return false;
-    }
-    std::uint32_t sizes[2];
-    std::memcpy(sizes, header_bytes.data() + layout.data_offset, sizeof(sizes));
-    const std::uint64_t compressed = sizes[0], uncompressed = sizes[1];
-    // LZF expands at most 264 bytes from a 3-byte back reference: bound the ratio by 100.
-    if (compressed > data_size - 8 || uncompressed != layout.points * layout.point_step ||
-        uncompressed > 100 * compressed + 100) {
-      error = "corrupt PCD: compressed data of " + std::to_string(compressed) +
-              " bytes (" + std::to_string(data_size - 8) + " present) cannot hold " + promise;
-      return false;
-    }
-  }
-  else if (layout.points > 0 && layout.points > (data_size + 1) / (2 * layout.values)) {
-    // ascii: every value is at least one character followed by a blank.
-    error = "truncated PCD: the header promises " + std::to_string(layout.points) +
-            " points of " + std::to_string(layout.values) + " values but only " +
-            std::to_string(data_size) + " bytes of text follow";
-    return false;
-  }
-  return true;
-}
-
-bool
-readNumber(const std::uint8_t* at, std::uint8_t datatype, double& value)
-{
-  switch (datatype) {
 #define PCL_L1SKELETON_READ_AS(TYPE)                                                       \
   {                                                                                        \
     TYPE typed;                                                                            \
@@ -296,163 +49,323 @@ readNumber(const std::uint8_t* at, std::uint8_t datatype, double& value)
     value = static_cast<double>(typed);                                                    \
     return true;                                                                           \
   }
-  case pcl::PCLPointField::INT8:
-    PCL_L1SKELETON_READ_AS(std::int8_t)
-  case pcl::PCLPointField::UINT8:
-    PCL_L1SKELETON_READ_AS(std::uint8_t)
-  case pcl::PCLPointField::INT16:
-    PCL_L1SKELETON_READ_AS(std::int16_t)
-  case pcl::PCLPointField::UINT16:
-    PCL_L1SKELETON_READ_AS(std::uint16_t)
-  case pcl::PCLPointField::INT32:
-    PCL_L1SKELETON_READ_AS(std::int32_t)
-  case pcl::PCLPointField::UINT32:
-    PCL_L1SKELETON_READ_AS(std::uint32_t)
-  case pcl::PCLPointField::INT64:
-    PCL_L1SKELETON_READ_AS(std::int64_t)
-  case pcl::PCLPointField::UINT64:
-    PCL_L1SKELETON_READ_AS(std::uint64_t)
-  case pcl::PCLPointField::FLOAT32:
-    PCL_L1SKELETON_READ_AS(float)
-  case pcl::PCLPointField::FLOAT64:
-    PCL_L1SKELETON_READ_AS(double)
-#undef PCL_L1SKELETON_READ_AS
-  default:
-    return false;
+  if (field.type == 'F') {
+    if (field.size == 4)
+      PCL_L1SKELETON_READ_AS(float)
+    if (field.size == 8)
+      PCL_L1SKELETON_READ_AS(double)
   }
+  else if (field.type == 'I') {
+    switch (field.size) {
+    case 1:
+      PCL_L1SKELETON_READ_AS(std::int8_t)
+    case 2:
+      PCL_L1SKELETON_READ_AS(std::int16_t)
+    case 4:
+      PCL_L1SKELETON_READ_AS(std::int32_t)
+    case 8:
+      PCL_L1SKELETON_READ_AS(std::int64_t)
+    }
+  }
+  else {
+    switch (field.size) {
+    case 1:
+      PCL_L1SKELETON_READ_AS(std::uint8_t)
+    case 2:
+      PCL_L1SKELETON_READ_AS(std::uint16_t)
+    case 4:
+      PCL_L1SKELETON_READ_AS(std::uint32_t)
+    case 8:
+      PCL_L1SKELETON_READ_AS(std::uint64_t)
+    }
+  }
+#undef PCL_L1SKELETON_READ_AS
+  return false; // parseHeader admits no other type
 }
 
-/** pcl::fromPCLPointCloud2 only maps float x, y, z fields to PointXYZ; files with double
- *  or integer coordinates are converted here, value by value. */
+/** The x, y and z fields: the first field of each name, as pcl::fromPCLPointCloud2 takes
+ *  the first field that matches. A field of several elements gives its first one (PCL would
+ *  match none and leave the coordinate at 0). */
 bool
-convertNumericFields(const pcl::PCLPointCloud2& blob,
-                     const pcl::PCLPointField* const xyz[3],
-                     pcl::PointCloud<pcl::PointXYZ>& cloud,
-                     std::string& error)
+findCoordinates(const pcd::Layout& layout, const pcd::Field* xyz[3], std::string& error)
 {
-  const std::size_t points = static_cast<std::size_t>(blob.width) * blob.height;
+  static const char* const names[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    xyz[k] = nullptr;
+    for (const pcd::Field& field : layout.fields) {
+      if (field.name == names[k]) {
+        xyz[k] = &field;
+        break;
+      }
+    }
+    if (xyz[k] == nullptr) {
+      error = std::string("the PCD has no '") + names[k] + "' field";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool
+isFloat32(const pcd::Field& field)
+{
+  return field.type == 'F' && field.size == 4;
+}
+
+/** Reads the points from binary columns already checked to lie within their block. Float
+ *  coordinates are copied bit for bit (NaN payloads included, as PCL does); other types are
+ *  converted by value. */
+bool
+decodeColumns(const Column columns[3], std::size_t points, pcl::PointCloud<pcl::PointXYZ>& cloud,
+              std::string& error)
+{
   cloud.resize(points);
-  bool dense = true;
   for (std::size_t i = 0; i < points; ++i) {
-    const std::uint8_t* point = blob.data.data() + i * blob.point_step;
     float values[3];
     for (int k = 0; k < 3; ++k) {
+      const std::uint8_t* at = columns[k].base + i * columns[k].stride;
+      if (isFloat32(*columns[k].field)) {
+        std::memcpy(&values[k], at, sizeof(float));
+        continue;
+      }
       double value = 0.0;
-      if (!readNumber(point + xyz[k]->offset, xyz[k]->datatype, value) ||
-          !toFloat(value, values[k])) {
-        error = "field '" + xyz[k]->name + "' of point " + std::to_string(i) +
-                " has an unsupported type or is outside the float range";
+      if (!readNumber(at, *columns[k].field, value) || !toFloat(value, values[k])) {
+        error = "field '" + columns[k].field->name + "' of point " + std::to_string(i) +
+                " is outside the float range";
         return false;
       }
     }
     cloud[i] = pcl::PointXYZ(values[0], values[1], values[2]);
-    dense = dense && std::isfinite(values[0]) && std::isfinite(values[1]) &&
-            std::isfinite(values[2]);
   }
-  cloud.width = blob.width;
-  cloud.height = blob.height;
-  cloud.is_dense = dense;
   return true;
 }
 
-std::size_t
-fieldTypeSize(std::uint8_t datatype)
+/** DATA binary: the points one after the other, each point_step bytes, its fields at their
+ *  offsets, in the byte order of the host that wrote them (PCL copies the memory as it is;
+ *  every host PCL runs on is little endian). checkDataSize made sure all points are there. */
+bool
+decodeBinary(std::string_view bytes, const pcd::Layout& layout, const pcd::Field* const xyz[3],
+             pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
 {
-  switch (datatype) {
-  case pcl::PCLPointField::INT8:
-  case pcl::PCLPointField::UINT8:
-    return 1;
-  case pcl::PCLPointField::INT16:
-  case pcl::PCLPointField::UINT16:
-    return 2;
-  case pcl::PCLPointField::INT32:
-  case pcl::PCLPointField::UINT32:
-  case pcl::PCLPointField::FLOAT32:
-    return 4;
-  case pcl::PCLPointField::INT64:
-  case pcl::PCLPointField::UINT64:
-  case pcl::PCLPointField::FLOAT64:
-    return 8;
-  default:
-    return 0;
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data()) + layout.data_offset;
+  Column columns[3];
+  for (int k = 0; k < 3; ++k)
+    columns[k] = {xyz[k], data + xyz[k]->offset, static_cast<std::size_t>(layout.point_step)};
+  return decodeColumns(columns, static_cast<std::size_t>(layout.points), cloud, error);
+}
+
+/** DATA binary_compressed: the compressed and the uncompressed size (4 bytes each), then
+ *  LZF data that decompresses to the fields one after the other (all points' values of the
+ *  first field, then of the second, ...). checkDataSize made sure that the compressed bytes
+ *  are in the file and that the uncompressed size is WIDTH x HEIGHT x the point size, which
+ *  bounds the fields' block.
+ *
+ *  PCL's writers write no padding fields (named "_") in this encoding. PCL's reader leaves
+ *  them out of the block but then lays the points out with the wrong point size, and reads
+ *  other values than the file holds: such files are refused. */
+bool
+decodeCompressed(std::string_view bytes, const pcd::Layout& layout,
+                 const pcd::Field* const xyz[3], pcl::PointCloud<pcl::PointXYZ>& cloud,
+                 std::string& error)
+{
+  for (const pcd::Field& field : layout.fields)
+    if (field.name == "_") {
+      error = "PCD: a padding field ('_') in binary_compressed data, which PCL would read "
+              "as other values than the file holds";
+      return false;
+    }
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data()) + layout.data_offset;
+  std::uint32_t sizes[2];
+  std::memcpy(sizes, data, sizeof(sizes));
+  std::vector<std::uint8_t> block(sizes[1]);
+  if (!decompressLzf(data + 8, sizes[0], block.data(), block.size())) {
+    error = "corrupt PCD: the " + std::to_string(sizes[0]) +
+            " bytes of compressed data are not LZF data of " + std::to_string(sizes[1]) +
+            " bytes";
+    return false;
   }
+  Column columns[3];
+  std::uint64_t start = 0;
+  for (const pcd::Field& field : layout.fields) {
+    for (int k = 0; k < 3; ++k)
+      if (&field == xyz[k])
+        columns[k] = {xyz[k], block.data() + start,
+                      static_cast<std::size_t>(field.size * field.count)};
+    start += field.size * field.count * layout.points; // at most sizes[1]: no overflow
+  }
+  return decodeColumns(columns, static_cast<std::size_t>(layout.points), cloud, error);
+}
+
+/** One coordinate on a line of DATA ascii, read as the field's type would hold it, so that
+ *  a value the field cannot hold is refused rather than wrapped or clipped as PCL does. */
+bool
+parseAsciiValue(std::string_view token, const pcd::Field& field, float& value)
+{
+  if (field.type == 'F') {
+    if (field.size == 4)
+      return parseFloat(token, value);
+    double wide = 0.0;
+    return parseDouble(token, wide) && toFloat(wide, value);
+  }
+  if (!token.empty() && token.front() == '+')
+    token.remove_prefix(1);
+  if (token.empty() || token.front() == '+')
+    return false;
+  const char* const end = token.data() + token.size();
+  const int bits = static_cast<int>(field.size * 8);
+  if (field.type == 'I') {
+    std::int64_t integer = 0;
+    const std::from_chars_result result = std::from_chars(token.data(), end, integer);
+    if (result.ec != std::errc() || result.ptr != end)
+      return false;
+    if (bits < 64 && (integer < -(std::int64_t{1} << (bits - 1)) ||
+                      integer >= (std::int64_t{1} << (bits - 1))))
+      return false;
+    value = static_cast<float>(static_cast<double>(integer));
+    return true;
+  }
+  std::uint64_t integer = 0;
+  if (!parseUnsigned(token, integer) || (bits < 64 && integer >> bits != 0))
+    return false;
+  value = static_cast<float>(static_cast<double>(integer));
+  return true;
+}
+
+/** DATA ascii: a point per line, its values separated by spaces, tabs or carriage returns.
+ *  As in PCL, lines after the last point are not read and empty lines are skipped; unlike
+ *  PCL, so are lines of blanks (PCL counts them as points it leaves at 0), and a line with
+ *  another number of values than the fields have, which PCL skips with a warning and
+ *  leaves at 0, is refused, as is a coordinate that is not a number of its field's type
+ *  (PCL reads a bad one as 0 or as its longest numeric prefix). The other fields' values
+ *  are counted, not read. */
+bool
+decodeAscii(std::string_view bytes, const pcd::Layout& layout, const pcd::Field* const xyz[3],
+            pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
+{
+  const std::size_t points = static_cast<std::size_t>(layout.points);
+  cloud.resize(points);
+  std::size_t point = 0;
+  std::size_t pos = static_cast<std::size_t>(layout.data_offset);
+  std::uint64_t line_number = layout.data_line;
+  while (point < points && pos < bytes.size()) {
+    ++line_number;
+    const std::size_t newline = bytes.find('\n', pos);
+    const bool last = newline == std::string_view::npos;
+    const std::string_view line = bytes.substr(pos, last ? std::string_view::npos : newline - pos);
+    pos = last ? bytes.size() : newline + 1;
+    const std::vector<std::string_view> words = splitWords(line);
+    if (words.empty())
+      continue;
+    const std::string where = "PCD line " + std::to_string(line_number) + ": ";
+    if (words.size() != layout.values) {
+      error = where + std::to_string(words.size()) + " values where the fields have " +
+              std::to_string(layout.values);
+      return false;
+    }
+    float values[3];
+    for (int k = 0; k < 3; ++k) {
+      const std::string_view token = words[static_cast<std::size_t>(xyz[k]->token)];
+      if (!parseAsciiValue(token, *xyz[k], values[k])) {
+        error = where + "bad '" + xyz[k]->name + "' value '" + excerpt(token) + "' for TYPE " +
+                xyz[k]->type + " of SIZE " + std::to_string(xyz[k]->size);
+        return false;
+      }
+    }
+    cloud[point++] = pcl::PointXYZ(values[0], values[1], values[2]);
+  }
+  if (point < points) {
+    error = "truncated PCD: the header promises " + std::to_string(points) +
+            " points but the ascii data has " + std::to_string(point);
+    return false;
+  }
+  return true;
 }
 
 } // namespace
+
+bool
+readPcdBuffer(std::string_view bytes, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
+{
+  cloud.clear();
+  pcd::Layout layout;
+  if (!pcd::parseHeader(bytes, layout, error) || !pcd::checkDataSize(bytes, layout, error))
+    return false;
+  // An empty cloud (the caller decides), whatever follows DATA: PCL too reads no point, and
+  // a compressed block would otherwise be sized from its own header alone.
+  if (layout.points == 0)
+    return true;
+  const pcd::Field* xyz[3];
+  if (!findCoordinates(layout, xyz, error))
+    return false;
+  bool ok = false;
+  if (layout.data == "binary")
+    ok = decodeBinary(bytes, layout, xyz, cloud, error);
+  else if (layout.data == "binary_compressed")
+    ok = decodeCompressed(bytes, layout, xyz, cloud, error);
+  else
+    ok = decodeAscii(bytes, layout, xyz, cloud, error);
+  if (!ok) {
+    cloud.clear();
+    return false;
+  }
+  cloud.width = static_cast<std::uint32_t>(layout.width);
+  cloud.height = static_cast<std::uint32_t>(layout.height);
+  cloud.is_dense = true;
+  for (const pcl::PointXYZ& point : cloud)
+    if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z)) {
+      cloud.is_dense = false;
+      break;
+    }
+  return true;
+}
 
 bool
 readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
 {
   cloud.clear();
   std::error_code ec;
-  const std::uint64_t file_size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
   if (ec) {
     error = "cannot get the file size: " + ec.message();
     return false;
   }
-  // The header is short; the compressed sizes right after it are read from the same bytes.
-  constexpr std::uint64_t max_header_bytes = 1 << 20;
-  std::string head(static_cast<std::size_t>(std::min(file_size, max_header_bytes)), '\0');
+  std::string bytes(static_cast<std::size_t>(file_size), '\0');
   std::ifstream in(path, std::ios::binary);
-  if (!in || !in.read(&head[0], static_cast<std::streamsize>(head.size()))) {
+  if (!in || (file_size > 0 && !in.read(&bytes[0], static_cast<std::streamsize>(file_size)))) {
     error = "cannot read the file";
     return false;
   }
-  PcdLayout layout;
-  if (!parsePcdHeader(head, layout, error) || !checkPcdDataSize(head, file_size, layout, error))
-    return false;
-  // An empty cloud (the caller decides). PCL would still decode whatever follows DATA, and
-  // size its buffer from the compressed data's own header: a 200-byte file could make it
-  // allocate 4 GiB.
-  if (layout.points == 0)
-    return true;
+  return readPcdBuffer(bytes, cloud, error);
+}
 
-  pcl::PCLPointCloud2 blob;
-  try {
-    if (pcl::io::loadPCDFile(path, blob) < 0) {
-      error = "PCL could not read the PCD data (see PCL's message above)";
-      return false;
-    }
+bool
+writePcdCloud(std::ostream& out, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
+{
+  // The header of pcl::PCDWriter::generateHeader<pcl::PointXYZ>, byte for byte: the
+  // viewpoint in the stream's default format (6 significant digits), in the C locale.
+  std::ostringstream header;
+  header.imbue(std::locale::classic());
+  header << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\n"
+            "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH "
+         << cloud.width << "\nHEIGHT " << cloud.height << "\nVIEWPOINT "
+         << cloud.sensor_origin_[0] << " " << cloud.sensor_origin_[1] << " "
+         << cloud.sensor_origin_[2] << " " << cloud.sensor_orientation_.w() << " "
+         << cloud.sensor_orientation_.x() << " " << cloud.sensor_orientation_.y() << " "
+         << cloud.sensor_orientation_.z() << "\nPOINTS " << cloud.size() << "\nDATA binary\n";
+  const std::string text = header.str();
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  // x, y, z of each point, 12 bytes without PointXYZ's padding, in the host's byte order.
+  std::vector<char> data(cloud.size() * 3 * sizeof(float));
+  char* at = data.data();
+  for (const pcl::PointXYZ& point : cloud) {
+    std::memcpy(at, &point.x, sizeof(float));
+    std::memcpy(at + sizeof(float), &point.y, sizeof(float));
+    std::memcpy(at + 2 * sizeof(float), &point.z, sizeof(float));
+    at += 3 * sizeof(float);
   }
-  catch (const std::exception& e) {
-    error = std::string("PCL could not read the PCD data: ") + e.what();
-    return false;
-  }
-  const std::size_t points = static_cast<std::size_t>(blob.width) * blob.height;
-  if (points == 0)
-    return true; // empty (the caller decides); fromPCLPointCloud2 would index an empty cloud
-  if (blob.data.size() < points * blob.point_step) {
-    error = "PCL returned less data than the header promises";
-    return false;
-  }
-  const pcl::PCLPointField* xyz[3] = {nullptr, nullptr, nullptr};
-  static const char* const names[] = {"x", "y", "z"};
-  for (int k = 0; k < 3; ++k) {
-    for (const pcl::PCLPointField& field : blob.fields) {
-      if (field.name == names[k])
-        xyz[k] = &field;
-    }
-    if (xyz[k] == nullptr) {
-      error = std::string("the PCD has no '") + names[k] + "' field";
-      return false;
-    }
-    const std::size_t size = fieldTypeSize(xyz[k]->datatype);
-    if (size == 0 || xyz[k]->count < 1 || xyz[k]->offset + size > blob.point_step) {
-      error = std::string("the '") + names[k] + "' field has an unsupported type or layout";
-      return false;
-    }
-  }
-  const bool all_float = xyz[0]->datatype == pcl::PCLPointField::FLOAT32 &&
-                         xyz[1]->datatype == pcl::PCLPointField::FLOAT32 &&
-                         xyz[2]->datatype == pcl::PCLPointField::FLOAT32;
-  if (!all_float)
-    return convertNumericFields(blob, xyz, cloud, error);
-  try {
-    pcl::fromPCLPointCloud2(blob, cloud);
-  }
-  catch (const std::exception& e) {
-    error = std::string("PCL could not convert the PCD data: ") + e.what();
-    cloud.clear();
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!out) {
+    error = "cannot write the binary PCD";
     return false;
   }
   return true;
@@ -463,14 +376,16 @@ writePcdCloud(const std::string& path,
               const pcl::PointCloud<pcl::PointXYZ>& cloud,
               std::string& error)
 {
-  try {
-    if (pcl::io::savePCDFileBinary(path, cloud) < 0) {
-      error = "PCL could not write the binary PCD '" + path + "'";
-      return false;
-    }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    error = "cannot open '" + path + "' for writing";
+    return false;
   }
-  catch (const std::exception& e) {
-    error = std::string("PCL could not write the binary PCD: ") + e.what();
+  if (!writePcdCloud(out, cloud, error))
+    return false;
+  out.close();
+  if (out.fail()) {
+    error = "cannot write the binary PCD '" + path + "'";
     return false;
   }
   return true;

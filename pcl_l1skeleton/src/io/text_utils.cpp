@@ -28,6 +28,29 @@ parseDouble(std::string_view token, double& value)
 }
 
 bool
+parseFloat(std::string_view token, float& value)
+{
+  if (!token.empty() && token.front() == '+')
+    token.remove_prefix(1);
+  if (token.empty() || token.front() == '+')
+    return false;
+  const char* const end = token.data() + token.size();
+  const std::from_chars_result result = std::from_chars(token.data(), end, value);
+  if (result.ptr != end)
+    return false;
+  if (result.ec == std::errc())
+    return true;
+  // Out of range is also a number below half the smallest subnormal float (1e-50): that
+  // one is zero, the nearest float, as in the text a writer of doubles leaves.
+  double wide = 0.0;
+  if (result.ec != std::errc::result_out_of_range || !parseDouble(token, wide) ||
+      !(std::abs(wide) < static_cast<double>(std::numeric_limits<float>::min())))
+    return false;
+  value = static_cast<float>(wide);
+  return true;
+}
+
+bool
 parseUnsigned(std::string_view token, std::uint64_t& value)
 {
   if (token.empty() || token.front() < '0' || token.front() > '9')

@@ -68,22 +68,51 @@ writeTextCloud(std::ostream& out,
                bool header_line,
                std::string& error);
 
-/** \brief Read a PCD file (ascii, binary or binary_compressed) with PCL, after checking its
- *  header against the file size so that a corrupt file cannot make PCL allocate or read
- *  out of bounds. Organized clouds keep width, height and NaN points. x, y, z fields of
- *  any numeric type are accepted.
+/** \brief Read a PCD file in memory: DATA ascii, binary or binary_compressed (LZF), with
+ *  the library's own decoder rather than PCL io's (whose VTK and driver libraries cost
+ *  every program that loads them some 27 ms of start-up). The header is checked against the
+ *  size of the data before anything is decoded, and whatever PCL would read in another way
+ *  than this reader is refused (keywords after DATA, repeated keywords, a line of blanks in
+ *  the header, padding fields "_" in binary_compressed data), so that both read the same
+ *  points from any file this one accepts. Organized clouds keep width, height and NaN
+ *  points. x, y, z fields of any numeric type are accepted (converted to float, refused
+ *  beyond the float range), the first field of each name being taken, and the first element
+ *  of a field of several elements; other fields are skipped. In ascii data, empty lines and
+ *  lines of blanks are skipped and lines after the last point ignored; a line with another
+ *  number of values than the fields have, or a coordinate that is not a number of its
+ *  field's TYPE and SIZE ("nan" and "inf" in any case are numbers for the float types), is
+ *  refused with its line number (PCL would read 0 there).
+ * \param[in] bytes the whole file
+ * \param[out] cloud the points
+ * \param[out] error what is wrong when false is returned
+ * \return false on an inconsistent header, missing x/y/z fields, truncated or corrupt data */
+bool
+readPcdBuffer(std::string_view bytes, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/** \brief readPcdBuffer on the content of a file.
  * \param[in] path the file
  * \param[out] cloud the points
  * \param[out] error what is wrong when false is returned
- * \return false on an inconsistent header, missing x/y/z fields or a PCL read error */
+ * \return false when the file cannot be read or readPcdBuffer fails */
 bool
 readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
-/** \brief Write a binary PCD (pcl::io::savePCDFileBinary), keeping the organization.
- * \param[in] path the file
- * \param[in] cloud the points, not empty (PCL refuses empty clouds)
+/** \brief Write a binary PCD of float x, y, z, byte for byte what
+ *  pcl::io::savePCDFileBinary writes for the cloud: its width, height and viewpoint in the
+ *  header, then 12 bytes per point.
+ * \param[in] out a binary stream
+ * \param[in] cloud the points (an empty cloud gives a header with POINTS 0, as in PCL)
  * \param[out] error set when false is returned
- * \return false when PCL fails */
+ * \return false when the stream fails */
+bool
+writePcdCloud(std::ostream& out, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/** \brief writePcdCloud to a file, written in place (writePointCloud replaces a file
+ *  atomically instead).
+ * \param[in] path the file
+ * \param[in] cloud the points
+ * \param[out] error set when false is returned
+ * \return false when the file cannot be written */
 bool
 writePcdCloud(const std::string& path,
               const pcl::PointCloud<pcl::PointXYZ>& cloud,

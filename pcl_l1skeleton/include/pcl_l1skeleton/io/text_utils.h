@@ -22,6 +22,15 @@ namespace io
 bool
 parseDouble(std::string_view token, double& value);
 
+/** \brief Parse a whole token as a float, like parseDouble but rounded once, straight to
+ *  the nearest float (parsing a double first and rounding that could be one float off).
+ * \param[in] token the text, without surrounding blanks
+ * \param[out] value the number read
+ * \return false when token is empty, not entirely a number, or a finite number beyond the
+ *  float range (numbers too small for a float read as zero) */
+bool
+parseFloat(std::string_view token, float& value);
+
 /** \brief Parse a whole token as a non-negative decimal integer that fits 64 bits.
  * \param[in] token the text, digits only
  * \param[out] value the number read
