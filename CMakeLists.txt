@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
-# C as well: PCL io brings VTK, whose VTK::mpi target needs FindMPI's MPI::MPI_C.
+# C as well: PCL io (for the tests, the PCL pipeline sample and the viewer) brings VTK, whose
+# VTK::mpi target needs FindMPI's MPI::MPI_C.
 project(pcl_l1skeleton VERSION 0.1.0 LANGUAGES C CXX)
 
 # L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013) as a PCL-style library.
@@ -20,7 +21,10 @@ option(PCL_L1SKELETON_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" O
 
 include(GNUInstallDirs)
 
-# Only the PCL modules we use: the core needs common/search/kdtree, the I/O library adds io.
+# Only the PCL modules we use: the core needs common/search/kdtree. The libraries need no
+# more: the I/O library reads and writes PCD itself, so that the tools do not load PCL io's
+# VTK, OpenNI, pcap and libusb at every start (some 27 ms). PCL io is for the tests (PCL's
+# reader and writer as references), the PCL pipeline sample and the viewer.
 # VTK (pulled in by PCL io) refers to MPI::MPI_C without finding MPI itself.
 find_package(MPI QUIET COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common search kdtree io)
@@ -112,7 +116,7 @@ endif()
 file(GLOB PCL_L1SKELETON_IO_SOURCES CONFIGURE_DEPENDS ${LIB_DIR}/src/io/*.cpp)
 add_library(pcl_l1skeleton_io ${PCL_L1SKELETON_IO_SOURCES})
 add_library(pcl_l1skeleton::pcl_l1skeleton_io ALIAS pcl_l1skeleton_io)
-target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton_headers "$<BUILD_INTERFACE:${PCL_IO_LIBRARIES}>")
+target_link_libraries(pcl_l1skeleton_io PUBLIC pcl_l1skeleton_headers)
 target_compile_options(pcl_l1skeleton_io PRIVATE ${PCL_L1SKELETON_WARNINGS})
 set_target_properties(pcl_l1skeleton_io PROPERTIES POSITION_INDEPENDENT_CODE ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

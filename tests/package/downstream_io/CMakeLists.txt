@@ -1,8 +1,7 @@
-# A project that uses the installed I/O library, found through CMAKE_PREFIX_PATH alone.
-# PCL io brings VTK, whose VTK::mpi target needs FindMPI's MPI::MPI_C: a project that links
-# PCL io on Debian and Ubuntu must enable C as well as C++.
+# A project that uses the installed I/O library, found through CMAKE_PREFIX_PATH alone. The
+# I/O library needs no PCL io (nor its VTK, whose VTK::mpi would need C enabled): C++ alone.
 cmake_minimum_required(VERSION 3.16)
-project(pcl_l1skeleton_downstream_io LANGUAGES C CXX)
+project(pcl_l1skeleton_downstream_io LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

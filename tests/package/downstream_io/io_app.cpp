@@ -1,5 +1,5 @@
 /*
- * pcl_l1skeleton downstream check: the I/O library with PCL io behind it.
+ * pcl_l1skeleton downstream check: the I/O library, built without PCL io.
  */
 #include <pcl_l1skeleton/io/cloud_io.h>
 

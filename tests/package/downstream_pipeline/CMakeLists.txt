@@ -1,6 +1,7 @@
 # The PCL pipeline sample (samples/pcl_pipeline) built against an installed pcl_l1skeleton as a
-# user would build it: our package for the skeleton, PCL's own for the voxel grid. PCL io
-# brings VTK, whose VTK::mpi needs C (see ../downstream_io).
+# user would build it: our package for the skeleton, PCL's own for the voxel grid and the PCD
+# reader. PCL io brings VTK, whose VTK::mpi needs MPI::MPI_C, which FindMPI makes only when C
+# is enabled (on Debian and Ubuntu).
 cmake_minimum_required(VERSION 3.16)
 project(pcl_l1skeleton_downstream_pipeline LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
