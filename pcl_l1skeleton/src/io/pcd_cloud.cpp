@@ -256,9 +256,9 @@ decodeAscii(std::string_view bytes, const pcd::Layout& layout, const pcd::Field*
     const std::vector<std::string_view> words = splitWords(line);
     if (words.empty())
       continue;
-    const std::string where = "PCD line " + std::to_string(line_number) + ": ";
+    const auto where = [line_number] { return "PCD line " + std::to_string(line_number) + ": "; };
     if (words.size() != layout.values) {
-      error = where + std::to_string(words.size()) + " values where the fields have " +
+      error = where() + std::to_string(words.size()) + " values where the fields have " +
               std::to_string(layout.values);
       return false;
     }
@@ -266,7 +266,7 @@ decodeAscii(std::string_view bytes, const pcd::Layout& layout, const pcd::Field*
     for (int k = 0; k < 3; ++k) {
       const std::string_view token = words[static_cast<std::size_t>(xyz[k]->token)];
       if (!parseAsciiValue(token, *xyz[k], values[k])) {
-        error = where + "bad '" + xyz[k]->name + "' value '" + excerpt(token) + "' for TYPE " +
+        error = where() + "bad '" + xyz[k]->name + "' value '" + excerpt(token) + "' for TYPE " +
                 xyz[k]->type + " of SIZE " + std::to_string(xyz[k]->size);
         return false;
       }
