@@ -150,6 +150,44 @@ def binary_compressed(points):
     return struct.pack("<II", len(lzf), len(raw)) + lzf
 
 
+def lzf_compress(raw):
+    """A greedy LZF compressor (back references of 3 to 264 bytes up to 8192 bytes back,
+    literal runs of up to 32 bytes between them), so that a seed reaches the references of
+    the decompressor too. Slow, for small inputs only."""
+    out, literal, i = bytearray(), bytearray(), 0
+
+    def flush():
+        for k in range(0, len(literal), 32):
+            chunk = literal[k:k + 32]
+            out.append(len(chunk) - 1)
+            out.extend(chunk)
+        literal.clear()
+
+    while i < len(raw):
+        best_length, best_distance = 0, 0
+        for start in range(max(0, i - 8192), i):
+            length = 0
+            while length < 264 and i + length < len(raw) and raw[start + length] == raw[i + length]:
+                length += 1
+            if length > best_length:
+                best_length, best_distance = length, i - start
+        if best_length < 3:
+            literal.append(raw[i])
+            i += 1
+            continue
+        flush()
+        length, distance = best_length - 2, best_distance - 1
+        if length < 7:
+            out.append((length << 5) | (distance >> 8))
+        else:
+            out.append((7 << 5) | (distance >> 8))
+            out.append(length - 7)
+        out.append(distance & 0xff)
+        i += best_length
+    flush()
+    return bytes(out)
+
+
 def readers_corpus():
     rng = random.Random(2)
     t = "fuzz_readers"
@@ -165,6 +203,13 @@ def readers_corpus():
     write(t, "pcd_organized_nan", PCD + organized + rows.encode())
     write(t, "pcd_binary_compressed", PCD + pcd_header(6, "binary_compressed")
           + binary_compressed(pts))
+    # An organized scan whose rows repeat: compressed with back references, some overlapping.
+    grid = [(0.25 * (i % 4), 0.0, 1.0) for i in range(40)]
+    raw = b"".join(struct.pack("<%df" % len(grid), *[p[c] for p in grid]) for c in range(3))
+    lzf = lzf_compress(raw)
+    write(t, "pcd_binary_compressed_references",
+          PCD + pcd_header(40, "binary_compressed", width=8).replace(b"HEIGHT 1", b"HEIGHT 5")
+          + struct.pack("<II", len(lzf), len(raw)) + lzf)
     write(t, "pcd_truncated", PCD + pcd_header(6, "binary") + as_float(pts)[:40])
     write(t, "pcd_huge_width", PCD + pcd_header(4000000000, "binary") + as_float(pts))
     write(t, "ply_ascii", PLY + ("ply\nformat ascii 1.0\ncomment seed\nelement vertex 6\n"
