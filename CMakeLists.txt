@@ -200,6 +200,14 @@ if(PCL_L1SKELETON_BUILD_TOOLS AND EXISTS ${LIB_DIR}/tools/pcl_l1_skeleton_bench.
   get_filename_component(PCL_L1SKELETON_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
   target_compile_definitions(pcl_l1_skeleton_bench PRIVATE
     PCL_L1SKELETON_BENCH_DATA_DIR="${PCL_L1SKELETON_BENCH_DATA_DIR}")
+  # The command-line tool it times end to end, when it is built.
+  if(TARGET pcl_l1_skeleton)
+    target_compile_definitions(pcl_l1_skeleton_bench PRIVATE
+      PCL_L1SKELETON_BENCH_CLI="$<TARGET_FILE:pcl_l1_skeleton>")
+    add_dependencies(pcl_l1_skeleton_bench pcl_l1_skeleton)
+  else()
+    target_compile_definitions(pcl_l1_skeleton_bench PRIVATE PCL_L1SKELETON_BENCH_CLI="")
+  endif()
 endif()
 
 # --- tests ----------------------------------------------------------------------------------

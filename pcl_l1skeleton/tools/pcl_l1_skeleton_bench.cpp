@@ -5,7 +5,8 @@
  * growing size and on real scans, printed as a Markdown document (docs/benchmark.md).
  *
  * Every run happens in a forked child, so that its peak resident set size can be read from
- * wait4() and a run that takes too long can be killed. The parent never enters an OpenMP
+ * wait4() and a run that takes too long can be killed. The command-line tool is timed as
+ * well, as the process a user starts, on the same scan. The parent never enters an OpenMP
  * region (it only builds inputs and scores skeletons), because libgomp cannot be used in a
  * child forked after the parent started its thread pool.
  */
@@ -13,6 +14,7 @@
 #include <pcl_l1skeleton/evaluation/report_table.h>
 #include <pcl_l1skeleton/evaluation/skeleton_metrics.h>
 #include <pcl_l1skeleton/io/cloud_io.h>
+#include <pcl_l1skeleton/io/skeleton_io.h>
 #include <pcl_l1skeleton/io/text_utils.h>
 #include <pcl_l1skeleton/l1_medial_skeleton.h>
 #include <pcl_l1skeleton/skeletonizer.h>
@@ -23,6 +25,7 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -82,6 +85,7 @@ struct Options
   double timeout = 120.0;
   std::string data = PCL_L1SKELETON_BENCH_DATA_DIR;
   bool use_data = true;
+  std::string cli = PCL_L1SKELETON_BENCH_CLI; //!< the command-line tool; empty: not timed
 };
 
 void
@@ -116,6 +120,11 @@ printUsage(std::ostream& out)
       << PCL_L1SKELETON_BENCH_DATA_DIR
       << ", skipped when absent)\n"
          "  --no-data            no real scans\n"
+         "  --cli PATH           the command-line tool to time end to end on each scan\n"
+         "                       (default "
+      << (std::string(PCL_L1SKELETON_BENCH_CLI).empty() ? "none" : PCL_L1SKELETON_BENCH_CLI)
+      << ")\n"
+         "  --no-cli             do not time the command-line tool\n"
          "  --help               show this help\n"
          "\n"
          "Exit status: 0 when every case was run (whatever its time or quality), 1 when an\n"
@@ -170,8 +179,13 @@ parseOptions(int argc, char** argv, Options& o, bool& help)
       o.use_data = false;
       continue;
     }
+    if (arg == "--no-cli") {
+      o.cli.clear();
+      continue;
+    }
     if (arg != "--sizes" && arg != "--shapes" && arg != "--degradation" && arg != "--repeat" &&
-        arg != "--budget" && arg != "--threads" && arg != "--seed" && arg != "--timeout" && arg != "--data")
+        arg != "--budget" && arg != "--threads" && arg != "--seed" && arg != "--timeout" &&
+        arg != "--data" && arg != "--cli")
       return "unknown option " + arg;
     if (i + 1 >= argc)
       return "option " + arg + " needs a value";
@@ -228,6 +242,11 @@ parseOptions(int argc, char** argv, Options& o, bool& help)
                                    : " (expected a positive number of seconds)");
       (arg == "--timeout" ? o.timeout : o.budget) = t;
     }
+    else if (arg == "--cli") {
+      if (value.empty())
+        return bad + " (expected the path of pcl_l1_skeleton)";
+      o.cli = value;
+    }
     else {
       if (value.empty())
         return bad + " (expected a folder)";
@@ -249,6 +268,7 @@ struct Input
   Eigen::Vector3d offset = Eigen::Vector3d::Zero(); //!< the shift (bounding-box centre)
   double spacing = 0.0;                           //!< d_bb / cbrt(n), as the template computes it
   std::optional<pcl::CurveSkeleton> truth;        //!< true centerline, for synthetic scans
+  std::string file;                               //!< the scan as a file, for the CLI
 };
 
 /** \brief The core's input made exactly as L1MedialSkeleton::compute makes it from the cloud
@@ -481,6 +501,108 @@ runForked(const Input& input, Path path, const l1::Parameters& params, double ti
   return r;
 }
 
+std::string
+format(const char* pattern, double value);
+
+/** \brief What the parent learns of a run of the command-line tool. */
+struct CliResult
+{
+  bool ok = false;
+  bool timed_out = false;
+  std::string error;
+  double wall = 0.0; //!< from fork to exit
+  pcl::CurveSkeleton skeleton;
+};
+
+/** \brief Run `cli input output --quiet --threads T --seed S` as a process, as a user does,
+ *  and read back the skeleton it wrote. Its own output goes to /dev/null. The process holds
+ *  the write end of a pipe (inherited through exec) and never writes to it: the read end
+ *  sees the end of file when the process is gone, within the timeout or not. */
+CliResult
+runCli(const std::string& cli,
+       const std::string& input,
+       const std::string& output,
+       const Options& o,
+       double timeout)
+{
+  CliResult r;
+  std::error_code ec;
+  fs::remove(output, ec);
+  const std::string threads = std::to_string(o.threads), seed = std::to_string(o.seed);
+  std::vector<const char*> args{cli.c_str(), input.c_str(), output.c_str(), "--quiet",
+                                "--threads", threads.c_str(), "--seed", seed.c_str(), nullptr};
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    r.error = std::string("pipe failed: ") + std::strerror(errno);
+    return r;
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  const auto start = Clock::now();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    r.error = std::string("fork failed: ") + std::strerror(errno);
+    return r;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    const int null = ::open("/dev/null", O_RDWR);
+    if (null >= 0) {
+      ::dup2(null, STDIN_FILENO);
+      ::dup2(null, STDOUT_FILENO);
+      ::dup2(null, STDERR_FILENO);
+    }
+    ::execv(cli.c_str(), const_cast<char* const*>(args.data()));
+    ::_exit(127); // not started: the parent reports the status
+  }
+  ::close(fds[1]);
+  for (;;) {
+    const double left = timeout - secondsSince(start);
+    if (left <= 0.0) {
+      r.timed_out = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(left * 1000.0)));
+    if (ready < 0 && errno == EINTR)
+      continue;
+    if (ready == 0)
+      continue;
+    char byte;
+    const ssize_t got = ::read(fds[0], &byte, 1);
+    if (got < 0 && errno == EINTR)
+      continue;
+    if (got <= 0)
+      break; // the process (and whatever it started) is gone
+  }
+  ::close(fds[0]);
+  if (r.timed_out)
+    ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  r.wall = secondsSince(start);
+  if (r.timed_out) {
+    r.error = "timed out after " + format("%g", timeout) + " s";
+    return r;
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    r.error = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                  : "exit status " + std::to_string(WEXITSTATUS(status)) +
+                                        (WEXITSTATUS(status) == 127 ? " (not started)" : "");
+    return r;
+  }
+  std::string error;
+  if (!l1::io::readSkeletonPLY(output, r.skeleton, error)) {
+    r.error = "its output cannot be read: " + error;
+    return r;
+  }
+  r.ok = true;
+  return r;
+}
+
 // --- a case: the repeated runs of both paths on one input ---------------------------------
 
 double
@@ -505,6 +627,8 @@ struct CaseResult
   double compute_peak = 0.0, core_peak = 0.0; //!< bytes above the idle child's
   bool same_skeleton = true;                  //!< both paths and all repeats agree
   pcl::CurveSkeleton skeleton;                //!< the compute path's skeleton, first run
+  double cli_wall = std::numeric_limits<double>::quiet_NaN(); //!< median; NaN: not timed
+  bool cli_same = true; //!< every run of the command-line tool wrote the compute path's graph
 };
 
 pcl::CurveSkeleton
@@ -537,6 +661,22 @@ sameGraph(const RunResult& a, const RunResult& b)
   return true;
 }
 
+/** \brief Whether the command-line tool wrote the graph that compute returned: the same
+ *  nodes (float) and edges, in the same order. */
+bool
+sameGraph(const pcl::CurveSkeleton& a, const pcl::CurveSkeleton& b)
+{
+  if (a.nodes.size() != b.nodes.size() || a.edges.size() != b.edges.size())
+    return false;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    if (a.nodes[i].x != b.nodes[i].x || a.nodes[i].y != b.nodes[i].y || a.nodes[i].z != b.nodes[i].z)
+      return false;
+  for (std::size_t e = 0; e < a.edges.size(); ++e)
+    if (a.edges[e].vertices != b.edges[e].vertices)
+      return false;
+  return true;
+}
+
 std::string
 describe(const RunResult& r, double timeout)
 {
@@ -560,7 +700,7 @@ describe(const RunResult& r, double timeout)
 }
 
 CaseResult
-runCase(const Input& input, const Options& o, const l1::Parameters& params)
+runCase(const Input& input, const Options& o, const l1::Parameters& params, const fs::path& scratch)
 {
   CaseResult c;
   c.points = input.points.size();
@@ -573,7 +713,8 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params)
     return c;
   }
   std::vector<RunResult> core, compute;
-  std::vector<double> core_wall, compute_wall, compute_cpu;
+  std::vector<double> core_wall, compute_wall, compute_cpu, cli_wall;
+  std::vector<CliResult> cli_runs;
   std::map<std::string, std::vector<double>> phase;
   const auto start = Clock::now();
   for (int k = 0; k < o.repeat; ++k) {
@@ -596,6 +737,19 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params)
       }
       auto& runs = path == Path::Core ? core : compute;
       runs.push_back(std::move(r));
+    }
+    if (!o.cli.empty() && !input.file.empty()) {
+      std::cerr << "  " << input.name << " " << c.points << " points: cli run " << k + 1 << "/"
+                << o.repeat << std::flush;
+      CliResult r = runCli(o.cli, input.file, (scratch / "skeleton.ply").string(), o, o.timeout);
+      std::cerr << " " << (r.ok ? std::to_string(r.wall) + " s" : r.error) << "\n";
+      if (!r.ok) {
+        c.failure = "cli " + r.error;
+        c.timed_out = r.timed_out;
+        return c;
+      }
+      cli_wall.push_back(r.wall);
+      cli_runs.push_back(std::move(r));
     }
     const RunResult& rc = core.back();
     const RunResult& rt = compute.back();
@@ -628,6 +782,10 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params)
   c.iterations = core.front().header.iterations;
   c.samples = core.front().header.samples;
   c.skeleton = toSkeleton(compute.front());
+  if (!cli_wall.empty())
+    c.cli_wall = median(cli_wall);
+  for (const CliResult& r : cli_runs)
+    c.cli_same = c.cli_same && sameGraph(r.skeleton, c.skeleton);
   return c;
 }
 
@@ -675,14 +833,14 @@ cpuModel()
 }
 
 const char* const kSyntheticHeader =
-    "| shape | points | runs | compute s | core s | cpu s | µs/point | density s | contraction s | "
+    "| shape | points | runs | compute s | cli s | core s | cpu s | µs/point | density s | contraction s | "
     "branches s | graph s | recentering s | other s | stages | iterations | samples | "
     "peak MiB | bytes/point | core MiB | coverage | precision | centring | length | components | "
     "loops | junctions | ends | pass |";
 const char* const kSyntheticRule =
     "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-    "---:|---:|---:|---:|---:|---:|---:|---:|---|";
-constexpr int kSyntheticColumns = 28;
+    "---:|---:|---:|---:|---:|---:|---:|---:|---:|---|";
+constexpr int kSyntheticColumns = 29;
 
 /** \brief The timing and memory cells shared by both tables (shape and points excluded). */
 std::vector<std::string>
@@ -694,6 +852,7 @@ timingCells(const CaseResult& c)
   const double n = static_cast<double>(c.points);
   return {std::to_string(c.runs),
           seconds(c.compute_wall),
+          std::isnan(c.cli_wall) ? "–" : seconds(c.cli_wall),
           seconds(c.core_wall),
           seconds(c.compute_cpu),
           format("%.1f", 1e6 * c.compute_wall / n),
@@ -769,6 +928,12 @@ printLegend(std::ostream& out)
          "user's path: checks, copy to double, shift, grid search, the method, conversion of the "
          "output. Median of the runs. **µs/point** is it divided by the number of points; constant "
          "µs/point means linear scaling.\n"
+         "- **cli s**: wall time of the command-line tool as a process, `pcl_l1_skeleton SCAN "
+         "OUT.ply --quiet --threads T --seed S`, from fork to exit: start-up, reading the scan (a "
+         "synthetic one from the binary PCD it was written to first, a real one from its own "
+         "file), the method, writing the skeleton. Median of the runs; every run is checked to "
+         "write the graph that compute returned (a row where it does not is listed under the "
+         "table). – when the tool is not timed (--no-cli).\n"
          "- **core s**: wall time of `pcl::l1skeleton::GridSearch` construction plus "
          "`pcl::l1skeleton::skeletonize` on the same points already shifted (median). The phase "
          "columns are the medians of `SkeletonizerResult::times` of these runs; **other** is "
@@ -853,6 +1018,26 @@ main(int argc, char** argv)
   if (!invalid.empty())
     return fail(kExitBadOption, invalid);
 
+  // The synthetic scans go to a file there for the command-line tool; so does its output.
+  fs::path scratch;
+  if (!o.cli.empty()) {
+    std::error_code ec;
+    std::string pattern = (fs::temp_directory_path(ec) / "pcl_l1_skeleton_bench.XXXXXX").string();
+    if (ec || ::mkdtemp(&pattern[0]) == nullptr)
+      return fail(kExitFailure, "cannot make a scratch folder for the command-line tool's runs");
+    scratch = pattern;
+  }
+  struct RemoveScratch
+  {
+    const fs::path& folder;
+    ~RemoveScratch()
+    {
+      std::error_code ec;
+      if (!folder.empty())
+        fs::remove_all(folder, ec);
+    }
+  } remove_scratch{scratch};
+
   const std::string load_start = loadAverage();
   std::ostream& out = std::cout;
   out << "# Benchmark of the L1-medial skeleton\n"
@@ -873,6 +1058,8 @@ main(int argc, char** argv)
       << ")`\n"
          "- up to "
       << o.repeat << " run(s) of each path per case (column runs), each in its own process";
+  if (!o.cli.empty())
+    out << "; command-line tool `" << fs::path(o.cli).filename().string() << "` timed too";
   if (o.budget > 0.0)
     out << "; no new repeat once a case has used " << format("%g", o.budget) << " s";
   out << "; timeout " << format("%g", o.timeout) << " s per run\n\n";
@@ -896,7 +1083,12 @@ main(int argc, char** argv)
       std::cerr << "pcl_l1_skeleton_bench: " << name << " " << n << " points\n";
       if (!makeSyntheticInput(shape, n, o, input, error))
         return fail(kExitFailure, error);
-      const CaseResult c = runCase(input, o, params);
+      if (!o.cli.empty()) {
+        input.file = (scratch / "scan.pcd").string();
+        if (!l1::io::writePointCloud(input.file, *input.cloud, error))
+          return fail(kExitFailure, error);
+      }
+      const CaseResult c = runCase(input, o, params, scratch);
       if (!c.failure.empty()) {
         out << failureRow(name, n, c.failure, kSyntheticColumns) << "\n" << std::flush;
         missing[name + std::to_string(n)] = c.failure;
@@ -929,6 +1121,9 @@ main(int argc, char** argv)
       if (!c.same_skeleton)
         notes.push_back(name + " " + std::to_string(n) +
                         ": the core and compute paths (or two runs) returned different graphs");
+      if (!c.cli_same)
+        notes.push_back(name + " " + std::to_string(n) +
+                        ": the command-line tool wrote another graph than compute");
     }
   }
   out << "\n";
@@ -961,11 +1156,11 @@ main(int argc, char** argv)
     else {
       out << "The files of `" << o.data
           << "`, read with `pcl::l1skeleton::io::readPointCloud`; points are the finite ones.\n\n";
-      out << "| scan | points | runs | compute s | core s | cpu s | µs/point | density s | contraction s "
-             "| branches s | graph s | recentering s | other s | stages | iterations | samples | "
-             "peak MiB | bytes/point | core MiB |\n"
+      out << "| scan | points | runs | compute s | cli s | core s | cpu s | µs/point | density s | "
+             "contraction s | branches s | graph s | recentering s | other s | stages | iterations | "
+             "samples | peak MiB | bytes/point | core MiB |\n"
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
-             "|---:|---:|\n";
+             "|---:|---:|---:|\n";
       std::vector<std::string> real_notes;
       for (const fs::path& file : realScans(o.data)) {
         Input input;
@@ -975,10 +1170,11 @@ main(int argc, char** argv)
         if (!l1::io::readPointCloud(file.string(), *input.cloud, error))
           return fail(kExitFailure, error);
         prepareCoreInput(input);
+        input.file = file.string();
         std::cerr << "pcl_l1_skeleton_bench: " << input.name << "\n";
-        const CaseResult c = runCase(input, o, params);
+        const CaseResult c = runCase(input, o, params, scratch);
         if (!c.failure.empty()) {
-          out << failureRow(input.name, c.points, c.failure, 19) << "\n" << std::flush;
+          out << failureRow(input.name, c.points, c.failure, 20) << "\n" << std::flush;
           continue;
         }
         std::vector<std::string> cells{input.name, std::to_string(c.points)};
@@ -988,6 +1184,8 @@ main(int argc, char** argv)
         if (!c.same_skeleton)
           real_notes.push_back(input.name +
                                ": the core and compute paths (or two runs) returned different graphs");
+        if (!c.cli_same)
+          real_notes.push_back(input.name + ": the command-line tool wrote another graph than compute");
       }
       out << "\n";
       for (const std::string& note : real_notes)

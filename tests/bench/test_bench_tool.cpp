@@ -26,7 +26,7 @@ namespace
 const std::string kTool = std::string(PCL_L1SKELETON_TOOL_DIR) + "pcl_l1_skeleton_bench";
 
 const std::vector<std::string> kColumns{
-    "shape",       "points",        "runs",       "compute s", "core s",        "cpu s",
+    "shape",       "points",        "runs",       "compute s", "cli s",         "core s",        "cpu s",
     "µs/point",    "density s",     "contraction s", "branches s", "graph s",    "recentering s",
     "other s",     "stages",        "iterations", "samples",   "peak MiB",      "bytes/point",
     "core MiB",    "coverage",      "precision",  "centring",  "length",        "components",
@@ -146,6 +146,9 @@ TEST(BenchTool, PrintsTheHeaderAndAConsistentRow)
   };
   const double compute = number(cell("compute s"));
   EXPECT_GT(compute, 0.0);
+  EXPECT_GT(number(cell("cli s")), 0.0) << "the command-line tool is timed by default";
+  EXPECT_EQ(run.out.find("wrote another graph"), std::string::npos)
+      << "the tool writes the graph that compute returns";
   EXPECT_GT(number(cell("core s")), 0.0);
   EXPECT_GT(number(cell("cpu s")), 0.0);
   EXPECT_NEAR(number(cell("µs/point")), 1e6 * compute / 2000.0,
@@ -204,6 +207,57 @@ TEST(BenchTool, AKilledRunIsReportedAndLargerSizesSkipped)
   EXPECT_EQ(rows[0].size(), kColumns.size());
 }
 
+/** The cells of the only torus row of a run, or a failure. */
+std::vector<std::string>
+onlyTorusRow(const ToolRun& run)
+{
+  EXPECT_EQ(run.status, 0) << run.err;
+  const auto rows = rowsOf(run.out, "torus");
+  EXPECT_EQ(rows.size(), 1u) << run.out;
+  if (rows.size() != 1 || rows[0].size() != kColumns.size()) {
+    ADD_FAILURE() << run.out;
+    return std::vector<std::string>(kColumns.size());
+  }
+  return rows[0];
+}
+
+TEST(BenchTool, TheCommandLineToolCanBeLeftOut)
+{
+  const std::vector<std::string> r =
+      onlyTorusRow(runTool("--sizes 2000 --shapes torus --repeat 1 --no-data --no-cli"));
+  EXPECT_EQ(r[4], "–") << "cli s";
+  EXPECT_GT(number(r[3]), 0.0) << "compute s";
+}
+
+TEST(BenchTool, ACommandLineToolThatWritesAnotherGraphIsNoted)
+{
+  // A stand-in for the tool that runs it with another mu: the graph it writes differs.
+  const fs::path script = fs::path(PCL_L1SKELETON_TEST_TMP_DIR) / "bench_other_mu.sh";
+  {
+    std::ofstream out(script);
+    out << "#!/bin/sh\nexec '" << PCL_L1SKELETON_TOOL_DIR << "pcl_l1_skeleton' \"$@\" --mu 0.2\n";
+  }
+  fs::permissions(script, fs::perms::owner_all);
+  const ToolRun run =
+      runTool("--sizes 2000 --shapes torus --repeat 1 --no-data --cli '" + script.string() + "'");
+  const std::vector<std::string> r = onlyTorusRow(run);
+  EXPECT_GT(number(r[4]), 0.0) << "cli s";
+  EXPECT_NE(run.out.find("torus 2000: the command-line tool wrote another graph than compute"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST(BenchTool, ACommandLineToolThatCannotStartFailsTheCase)
+{
+  const ToolRun run = runTool("--sizes 2000 --shapes torus --repeat 1 --no-data --cli '" +
+                              std::string(PCL_L1SKELETON_TEST_TMP_DIR) + "/no_such_tool'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rows = rowsOf(run.out, "torus");
+  ASSERT_EQ(rows.size(), 1u) << run.out;
+  EXPECT_NE(rows[0][2].find("cli exit status 127 (not started)"), std::string::npos) << rows[0][2];
+  EXPECT_EQ(rows[0].size(), kColumns.size());
+}
+
 TEST(BenchTool, TheBudgetStopsTheRepeats)
 {
   // The first repeat always runs; after it the case has used more than 1 ms.
@@ -228,7 +282,7 @@ TEST(BenchTool, BadOptionsAreRefused)
 {
   for (const char* arguments : {"--sizes 50", "--sizes 1000,x", "--shapes cube,blob",
                                 "--repeat 0", "--timeout -1", "--timeout 0", "--budget -2", "--degradation dusty",
-                                "--threads", "--frobnicate"}) {
+                                "--threads", "--frobnicate", "--cli", "--cli ''"}) {
     const ToolRun run = runTool(arguments);
     EXPECT_EQ(run.status, 2) << arguments;
     EXPECT_TRUE(run.out.empty()) << arguments;
