@@ -402,16 +402,14 @@ runInChild(const Input& input, Path path, const l1::Parameters& params, int fd)
   ::_exit(sent ? 0 : 3);
 }
 
-/** \brief Fork a child for one run, collect what it sends within the timeout, and read its
- *  peak resident set size and CPU time from wait4(). */
-RunResult
-runForked(const Input& input, Path path, const l1::Parameters& params, double timeout)
+/** \brief A pipe and a child process: returns the child's pid (0 in the child, which keeps
+ *  the write end fds[1]; the parent keeps the read end fds[0]), or -1 with error set. */
+pid_t
+forkWithPipe(int (&fds)[2], std::string& error)
 {
-  RunResult r;
-  int fds[2];
   if (::pipe(fds) != 0) {
-    r.error = std::string("pipe failed: ") + std::strerror(errno);
-    return r;
+    error = std::string("pipe failed: ") + std::strerror(errno);
+    return -1;
   }
   std::cout.flush();
   std::cerr.flush();
@@ -419,39 +417,61 @@ runForked(const Input& input, Path path, const l1::Parameters& params, double ti
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    r.error = std::string("fork failed: ") + std::strerror(errno);
-    return r;
+    error = std::string("fork failed: ") + std::strerror(errno);
+    return -1;
   }
-  if (pid == 0) {
+  if (pid == 0)
     ::close(fds[0]);
-    runInChild(input, path, params, fds[1]);
-  }
-  ::close(fds[1]);
+  else
+    ::close(fds[1]);
+  return pid;
+}
 
-  std::string bytes;
-  const auto start = Clock::now();
-  bool timed_out = false;
+/** \brief Read fd until its end of file (every writer gone), appending to bytes unless it is
+ *  null, or until timeout seconds after start; closes fd. Returns false on the timeout. */
+bool
+readUntilEnd(int fd, Clock::time_point start, double timeout, std::string* bytes)
+{
+  bool in_time = true;
   char buffer[65536];
   for (;;) {
     const double left = timeout - secondsSince(start);
     if (left <= 0.0) {
-      timed_out = true;
+      in_time = false;
       break;
     }
-    pollfd p{fds[0], POLLIN, 0};
+    pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(left * 1000.0)));
     if (ready < 0 && errno == EINTR)
       continue;
     if (ready == 0)
       continue; // the deadline is checked at the top
-    const ssize_t got = ::read(fds[0], buffer, sizeof(buffer));
+    const ssize_t got = ::read(fd, buffer, sizeof(buffer));
     if (got < 0 && errno == EINTR)
       continue;
     if (got <= 0)
       break; // end of file: the child is done (or dead)
-    bytes.append(buffer, static_cast<std::size_t>(got));
+    if (bytes)
+      bytes->append(buffer, static_cast<std::size_t>(got));
   }
-  ::close(fds[0]);
+  ::close(fd);
+  return in_time;
+}
+
+/** \brief Fork a child for one run, collect what it sends within the timeout, and read its
+ *  peak resident set size and CPU time from wait4(). */
+RunResult
+runForked(const Input& input, Path path, const l1::Parameters& params, double timeout)
+{
+  RunResult r;
+  int fds[2];
+  const pid_t pid = forkWithPipe(fds, r.error);
+  if (pid < 0)
+    return r;
+  if (pid == 0)
+    runInChild(input, path, params, fds[1]);
+  std::string bytes;
+  const bool timed_out = !readUntilEnd(fds[0], Clock::now(), timeout, &bytes);
   if (timed_out)
     ::kill(pid, SIGKILL);
   int status = 0;
@@ -532,22 +552,11 @@ runCli(const std::string& cli,
   std::vector<const char*> args{cli.c_str(), input.c_str(), output.c_str(), "--quiet",
                                 "--threads", threads.c_str(), "--seed", seed.c_str(), nullptr};
   int fds[2];
-  if (::pipe(fds) != 0) {
-    r.error = std::string("pipe failed: ") + std::strerror(errno);
-    return r;
-  }
-  std::cout.flush();
-  std::cerr.flush();
   const auto start = Clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    r.error = std::string("fork failed: ") + std::strerror(errno);
+  const pid_t pid = forkWithPipe(fds, r.error);
+  if (pid < 0)
     return r;
-  }
   if (pid == 0) {
-    ::close(fds[0]);
     const int null = ::open("/dev/null", O_RDWR);
     if (null >= 0) {
       ::dup2(null, STDIN_FILENO);
@@ -557,27 +566,7 @@ runCli(const std::string& cli,
     ::execv(cli.c_str(), const_cast<char* const*>(args.data()));
     ::_exit(127); // not started: the parent reports the status
   }
-  ::close(fds[1]);
-  for (;;) {
-    const double left = timeout - secondsSince(start);
-    if (left <= 0.0) {
-      r.timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::ceil(left * 1000.0)));
-    if (ready < 0 && errno == EINTR)
-      continue;
-    if (ready == 0)
-      continue;
-    char byte;
-    const ssize_t got = ::read(fds[0], &byte, 1);
-    if (got < 0 && errno == EINTR)
-      continue;
-    if (got <= 0)
-      break; // the process (and whatever it started) is gone
-  }
-  ::close(fds[0]);
+  r.timed_out = !readUntilEnd(fds[0], start, timeout, nullptr);
   if (r.timed_out)
     ::kill(pid, SIGKILL);
   int status = 0;

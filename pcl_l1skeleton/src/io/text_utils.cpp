@@ -14,29 +14,38 @@ namespace l1skeleton
 {
 namespace io
 {
-bool
-parseDouble(std::string_view token, double& value)
+namespace
 {
-  // std::from_chars refuses a leading '+', which some writers emit.
+/** std::from_chars over the whole token, which may start with one '+' (some writers emit
+ *  it; from_chars refuses it). ptr is null when the token is not one number. */
+template <typename T>
+std::from_chars_result
+fromCharsWhole(std::string_view token, T& value)
+{
   if (!token.empty() && token.front() == '+')
     token.remove_prefix(1);
   if (token.empty() || token.front() == '+')
-    return false;
+    return {nullptr, std::errc::invalid_argument};
   const char* const end = token.data() + token.size();
-  const std::from_chars_result result = std::from_chars(token.data(), end, value);
-  return result.ec == std::errc() && result.ptr == end;
+  std::from_chars_result result = std::from_chars(token.data(), end, value);
+  if (result.ptr != end)
+    result.ptr = nullptr;
+  return result;
+}
+} // namespace
+
+bool
+parseDouble(std::string_view token, double& value)
+{
+  const std::from_chars_result result = fromCharsWhole(token, value);
+  return result.ptr != nullptr && result.ec == std::errc();
 }
 
 bool
 parseFloat(std::string_view token, float& value)
 {
-  if (!token.empty() && token.front() == '+')
-    token.remove_prefix(1);
-  if (token.empty() || token.front() == '+')
-    return false;
-  const char* const end = token.data() + token.size();
-  const std::from_chars_result result = std::from_chars(token.data(), end, value);
-  if (result.ptr != end)
+  const std::from_chars_result result = fromCharsWhole(token, value);
+  if (result.ptr == nullptr)
     return false;
   if (result.ec == std::errc())
     return true;
