@@ -1057,6 +1057,8 @@ main(int argc, char** argv)
   std::vector<std::string> notes;
   // µs per point of the compute path, by shape and size, for the scaling ratio.
   std::map<std::string, std::map<std::size_t, double>> per_point;
+  // The same for the command-line tool, when it is timed.
+  std::map<std::string, std::map<std::size_t, double>> cli_per_point;
   std::map<std::string, std::string> missing;
   for (const synthetic::Shape shape : o.shapes) {
     const std::string name = synthetic::shapeName(shape);
@@ -1105,6 +1107,8 @@ main(int argc, char** argv)
                     pass ? "yes" : "no"});
       out << row(cells) << "\n" << std::flush;
       per_point[name][n] = 1e6 * c.compute_wall / static_cast<double>(n);
+      if (!std::isnan(c.cli_wall))
+        cli_per_point[name][n] = 1e6 * c.cli_wall / static_cast<double>(n);
       if (!pass)
         notes.push_back(name + " " + std::to_string(n) + ": fails: " + why);
       if (!c.same_skeleton)
@@ -1123,9 +1127,14 @@ main(int argc, char** argv)
     if (!has_small || !has_large)
       continue;
     const auto& pp = per_point[name];
+    const auto& cp = cli_per_point[name];
     if (pp.count(100000) && pp.count(1000000))
       out << "- " << name << ": time per point at 1M / at 100K = "
-          << format("%.2f", pp.at(1000000) / pp.at(100000)) << " (1.00 is linear scaling)\n";
+          << format("%.2f", pp.at(1000000) / pp.at(100000))
+          << (cp.count(100000) && cp.count(1000000)
+                  ? "; command-line tool " + format("%.2f", cp.at(1000000) / cp.at(100000))
+                  : std::string())
+          << " (1.00 is linear scaling)\n";
     else
       out << "- " << name << ": time per point at 1M / at 100K: not measured ("
           << (pp.count(100000) ? "1M " + missing[name + "1000000"]
