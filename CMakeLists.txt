@@ -23,7 +23,7 @@ include(GNUInstallDirs)
 
 # Only the PCL modules we use: the core needs common/search/kdtree. The libraries need no
 # more: the I/O library reads and writes PCD itself, so that the tools do not load PCL io's
-# VTK, OpenNI, pcap and libusb at every start (some 27 ms). PCL io is for the tests (PCL's
+# VTK, OpenNI, pcap and libusb at every start (15 to 60 ms). PCL io is for the tests (PCL's
 # reader and writer as references), the PCL pipeline sample and the viewer.
 # VTK (pulled in by PCL io) refers to MPI::MPI_C without finding MPI itself.
 find_package(MPI QUIET COMPONENTS C)

@@ -2,7 +2,7 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
  * PCD decoded and written here rather than by PCL io: libpcl_io links VTK, OpenNI, pcap and
- * libusb, whose loading alone costs every run of the tools some 27 ms, for two functions.
+ * libusb, whose loading alone costs every run of the tools 15 to 60 ms, for two functions.
  */
 #include "pcd_header.h"
 

@@ -70,7 +70,7 @@ writeTextCloud(std::ostream& out,
 
 /** \brief Read a PCD file in memory: DATA ascii, binary or binary_compressed (LZF), with
  *  the library's own decoder rather than PCL io's (whose VTK and driver libraries cost
- *  every program that loads them some 27 ms of start-up). The header is checked against the
+ *  every program that loads them 15 to 60 ms of start-up). The header is checked against the
  *  size of the data before anything is decoded, and whatever PCL would read in another way
  *  than this reader is refused (keywords after DATA, repeated keywords, a line of blanks in
  *  the header, padding fields "_" in binary_compressed data), so that both read the same
