@@ -14,8 +14,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <locale>
 #include <sstream>
 #include <system_error>
@@ -319,25 +317,6 @@ readPcdBuffer(std::string_view bytes, pcl::PointCloud<pcl::PointXYZ>& cloud, std
 }
 
 bool
-readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
-{
-  cloud.clear();
-  std::error_code ec;
-  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
-  if (ec) {
-    error = "cannot get the file size: " + ec.message();
-    return false;
-  }
-  std::string bytes(static_cast<std::size_t>(file_size), '\0');
-  std::ifstream in(path, std::ios::binary);
-  if (!in || (file_size > 0 && !in.read(&bytes[0], static_cast<std::streamsize>(file_size)))) {
-    error = "cannot read the file";
-    return false;
-  }
-  return readPcdBuffer(bytes, cloud, error);
-}
-
-bool
 writePcdCloud(std::ostream& out, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error)
 {
   // The header of pcl::PCDWriter::generateHeader<pcl::PointXYZ>, byte for byte: the
@@ -365,26 +344,6 @@ writePcdCloud(std::ostream& out, const pcl::PointCloud<pcl::PointXYZ>& cloud, st
   out.write(data.data(), static_cast<std::streamsize>(data.size()));
   if (!out) {
     error = "cannot write the binary PCD";
-    return false;
-  }
-  return true;
-}
-
-bool
-writePcdCloud(const std::string& path,
-              const pcl::PointCloud<pcl::PointXYZ>& cloud,
-              std::string& error)
-{
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    error = "cannot open '" + path + "' for writing";
-    return false;
-  }
-  if (!writePcdCloud(out, cloud, error))
-    return false;
-  out.close();
-  if (out.fail()) {
-    error = "cannot write the binary PCD '" + path + "'";
     return false;
   }
   return true;

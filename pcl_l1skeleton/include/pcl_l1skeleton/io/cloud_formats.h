@@ -89,14 +89,6 @@ writeTextCloud(std::ostream& out,
 bool
 readPcdBuffer(std::string_view bytes, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
-/** \brief readPcdBuffer on the content of a file.
- * \param[in] path the file
- * \param[out] cloud the points
- * \param[out] error what is wrong when false is returned
- * \return false when the file cannot be read or readPcdBuffer fails */
-bool
-readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
-
 /** \brief Write a binary PCD of float x, y, z, byte for byte what
  *  pcl::io::savePCDFileBinary writes for the cloud: its width, height and viewpoint in the
  *  header, then 12 bytes per point.
@@ -107,16 +99,6 @@ readPcdCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
 bool
 writePcdCloud(std::ostream& out, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
-/** \brief writePcdCloud to a file, written in place (writePointCloud replaces a file
- *  atomically instead).
- * \param[in] path the file
- * \param[in] cloud the points
- * \param[out] error set when false is returned
- * \return false when the file cannot be written */
-bool
-writePcdCloud(const std::string& path,
-              const pcl::PointCloud<pcl::PointXYZ>& cloud,
-              std::string& error);
 ///@}
 
 } // namespace io
