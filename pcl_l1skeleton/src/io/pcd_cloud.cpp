@@ -10,13 +10,11 @@
 #include <pcl_l1skeleton/io/lzf_decompress.h>
 #include <pcl_l1skeleton/io/text_utils.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <locale>
 #include <sstream>
-#include <system_error>
 #include <vector>
 
 namespace pcl
@@ -204,16 +202,10 @@ parseAsciiValue(std::string_view token, const pcd::Field& field, float& value)
     double wide = 0.0;
     return parseDouble(token, wide) && toFloat(wide, value);
   }
-  if (!token.empty() && token.front() == '+')
-    token.remove_prefix(1);
-  if (token.empty() || token.front() == '+')
-    return false;
-  const char* const end = token.data() + token.size();
   const int bits = static_cast<int>(field.size * 8);
   if (field.type == 'I') {
     std::int64_t integer = 0;
-    const std::from_chars_result result = std::from_chars(token.data(), end, integer);
-    if (result.ec != std::errc() || result.ptr != end)
+    if (!parseInteger(token, integer))
       return false;
     if (bits < 64 && (integer < -(std::int64_t{1} << (bits - 1)) ||
                       integer >= (std::int64_t{1} << (bits - 1))))
@@ -222,7 +214,7 @@ parseAsciiValue(std::string_view token, const pcd::Field& field, float& value)
     return true;
   }
   std::uint64_t integer = 0;
-  if (!parseUnsigned(token, integer) || (bits < 64 && integer >> bits != 0))
+  if (!parseInteger(token, integer) || (bits < 64 && integer >> bits != 0))
     return false;
   value = static_cast<float>(static_cast<double>(integer));
   return true;

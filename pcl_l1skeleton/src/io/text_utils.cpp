@@ -60,6 +60,20 @@ parseFloat(std::string_view token, float& value)
 }
 
 bool
+parseInteger(std::string_view token, std::int64_t& value)
+{
+  const std::from_chars_result result = fromCharsWhole(token, value);
+  return result.ptr != nullptr && result.ec == std::errc();
+}
+
+bool
+parseInteger(std::string_view token, std::uint64_t& value)
+{
+  const std::from_chars_result result = fromCharsWhole(token, value);
+  return result.ptr != nullptr && result.ec == std::errc();
+}
+
+bool
 parseUnsigned(std::string_view token, std::uint64_t& value)
 {
   if (token.empty() || token.front() < '0' || token.front() > '9')

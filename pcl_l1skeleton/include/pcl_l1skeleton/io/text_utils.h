@@ -31,6 +31,16 @@ parseDouble(std::string_view token, double& value);
 bool
 parseFloat(std::string_view token, float& value);
 
+/** \brief Parse a whole token as a decimal integer that fits the type, with one leading '+'
+ *  allowed as in parseDouble (a '-' only for the signed type).
+ * \param[in] token the text, without surrounding blanks
+ * \param[out] value the number read
+ * \return false when token is empty, not entirely an integer, or out of the type's range */
+bool
+parseInteger(std::string_view token, std::int64_t& value);
+bool
+parseInteger(std::string_view token, std::uint64_t& value);
+
 /** \brief Parse a whole token as a non-negative decimal integer that fits 64 bits.
  * \param[in] token the text, digits only
  * \param[out] value the number read
