@@ -54,7 +54,8 @@ void
 UniformGrid::index(double cell_size, bool keep_coordinates)
 {
   const Points& pts = *pts_;
-  cell_ = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
+  double cell = (cell_size > 0.0 && std::isfinite(cell_size)) ? cell_size : 1.0;
+  division_ = CellDivision(cell); // again below if the cell grows
   cell_start_.clear();
   sorted_.clear();
   sorted_points_.clear();
@@ -80,12 +81,12 @@ UniformGrid::index(double cell_size, bool keep_coordinates)
   // Grow the cell until the grid's extent fits the coordinate range (huge spreads of
   // points with a tiny cell would otherwise overflow the keys).
   for (int axis = 0; axis < 3; ++axis)
-    while ((hi[axis] - lo[axis]) / cell_ >= static_cast<double>(kMaxCellCoordinate))
-      cell_ *= 2.0;
+    while ((hi[axis] - lo[axis]) / cell >= static_cast<double>(kMaxCellCoordinate))
+      cell *= 2.0;
   origin_ = lo;
-  division_ = CellDivision(cell_);
+  division_ = CellDivision(cell);
   for (int axis = 0; axis < 3; ++axis)
-    dims_[axis] = static_cast<std::int64_t>(std::floor((hi[axis] - lo[axis]) / cell_)) + 1;
+    dims_[axis] = static_cast<std::int64_t>(std::floor((hi[axis] - lo[axis]) / cell)) + 1;
 
   const double cells = static_cast<double>(dims_[0]) * static_cast<double>(dims_[1]) *
                        static_cast<double>(dims_[2]);
@@ -201,8 +202,8 @@ UniformGrid::forEachRun(const Eigen::Vector3d& query, double radius, Visit&& vis
   // Squared distance from the query to the slab of cells [c, c+1) along one axis.
   const auto gap2 = [&](int axis, std::int64_t c) {
     const double q = query[axis] - origin_[axis];
-    const double below = static_cast<double>(c) * cell_ - q;
-    const double above = q - static_cast<double>(c + 1) * cell_;
+    const double below = static_cast<double>(c) * division_.cell() - q;
+    const double above = q - static_cast<double>(c + 1) * division_.cell();
     const double g = std::max({below, above, 0.0});
     return g * g;
   };
@@ -304,18 +305,18 @@ UniformGrid::radiusCount(const Eigen::Vector3d& query, double radius) const
   // relative 1e-7 (more than the rounding of a point's squared distance), so that every
   // point of it is one radiusSearch() finds. The rest are tested one by one.
   const double magnitude = std::max({origin_.cwiseAbs().maxCoeff(), query.cwiseAbs().maxCoeff(),
-                                     (origin_ + cell_ * Eigen::Vector3d(static_cast<double>(dims_[0]),
+                                     (origin_ + division_.cell() * Eigen::Vector3d(static_cast<double>(dims_[0]),
                                                                         static_cast<double>(dims_[1]),
                                                                         static_cast<double>(dims_[2])))
                                          .cwiseAbs()
                                          .maxCoeff()});
-  const double slack = 1e-9 * cell_ + 16.0 * std::numeric_limits<double>::epsilon() * magnitude;
+  const double slack = 1e-9 * division_.cell() + 16.0 * std::numeric_limits<double>::epsilon() * magnitude;
   const double inner = radius * (1.0 - 1e-7) - 2.0 * slack;
   // Squared distance from the query to the far face of the slab of cells [c, c+1).
   const auto far2 = [&](int axis, std::int64_t c) {
     const double q = query[axis] - origin_[axis];
-    const double g = std::max(std::abs(q - (static_cast<double>(c) * cell_ - slack)),
-                              std::abs(static_cast<double>(c + 1) * cell_ + slack - q));
+    const double g = std::max(std::abs(q - (static_cast<double>(c) * division_.cell() - slack)),
+                              std::abs(static_cast<double>(c + 1) * division_.cell() + slack - q));
     return g * g;
   };
   const auto count = [&](auto&& point) {
@@ -334,9 +335,9 @@ UniformGrid::radiusCount(const Eigen::Vector3d& query, double radius) const
       const double half = std::sqrt(inner * inner - f);
       const double qx = query[0] - origin_[0];
       const std::int64_t i0 = std::max<std::int64_t>(
-          row.x0, static_cast<std::int64_t>(std::ceil((qx - half + slack) / cell_)));
+          row.x0, static_cast<std::int64_t>(std::ceil((qx - half + slack) / division_.cell())));
       const std::int64_t i1 = std::min<std::int64_t>(
-          row.x1, static_cast<std::int64_t>(std::floor((qx + half - slack) / cell_)) - 1);
+          row.x1, static_cast<std::int64_t>(std::floor((qx + half - slack) / division_.cell())) - 1);
       if (i0 > i1) {
         test(begin, end);
         return;
@@ -370,12 +371,12 @@ UniformGrid::nearestKSearch(const Eigen::Vector3d& query,
   const std::size_t want = std::min<std::size_t>(k > 0 ? static_cast<std::size_t>(k) : 0, available);
   if (want == 0 || !query.allFinite())
     return;
-  const double extent = std::max({dims_[0], dims_[1], dims_[2]}) * cell_;
+  const double extent = std::max({dims_[0], dims_[1], dims_[2]}) * division_.cell();
   const double give_up = 2.0 * extent + (query - origin_).norm();
   // Grow the radius until the ball holds enough points: those within it then include the k
   // nearest.
   const auto growBall = [&](auto&& enough) {
-    for (double radius = cell_;; radius *= 2.0)
+    for (double radius = division_.cell();; radius *= 2.0)
       if (enough(radius) || radius > give_up)
         return;
   };

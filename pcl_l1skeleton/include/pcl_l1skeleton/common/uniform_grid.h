@@ -99,7 +99,7 @@ public:
   double
   cellSize() const
   {
-    return cell_;
+    return division_.cell();
   }
 
   /** \brief A range [first, second) of positions in sortedIndices(). */
@@ -161,8 +161,7 @@ private:
 
   Points owned_;                 // the copy made by build()
   const Points* pts_ = nullptr;  // the points indexed: owned_ or the caller's
-  double cell_ = 1.0;
-  CellDivision division_{1.0}; // x / cell_ for the cell of a coordinate
+  CellDivision division_{1.0}; // the cell size, and x / cell for the cell of a coordinate
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d lo_ = Eigen::Vector3d::Ones(), hi_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {0, 0, 0};
