@@ -637,21 +637,8 @@ toSkeleton(const RunResult& r)
   return s;
 }
 
-/** \brief Whether two runs returned the same graph (positions to float precision, since
- *  the template rounds its output to float). */
-bool
-sameGraph(const RunResult& a, const RunResult& b)
-{
-  if (a.edges != b.edges || a.nodes.size() != b.nodes.size())
-    return false;
-  for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    if (static_cast<float>(a.nodes[i]) != static_cast<float>(b.nodes[i]))
-      return false;
-  return true;
-}
-
-/** \brief Whether the command-line tool wrote the graph that compute returned: the same
- *  nodes (float) and edges, in the same order. */
+/** \brief Whether two graphs are the same: the same nodes (compared as floats, the
+ *  precision of the template's output and of the tool's file) and edges, in the same order. */
 bool
 sameGraph(const pcl::CurveSkeleton& a, const pcl::CurveSkeleton& b)
 {
@@ -754,8 +741,10 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params, cons
     phase["total"].push_back(t.total);
     c.core_peak = std::max(c.core_peak, rc.max_rss_bytes);
     c.compute_peak = std::max(c.compute_peak, rt.max_rss_bytes);
-    c.same_skeleton = c.same_skeleton && sameGraph(rc, compute.front()) &&
-                      sameGraph(rt, compute.front());
+    if (k == 0)
+      c.skeleton = toSkeleton(compute.front()); // what every run must return
+    c.same_skeleton = c.same_skeleton && sameGraph(toSkeleton(rc), c.skeleton) &&
+                      sameGraph(toSkeleton(rt), c.skeleton);
   }
   c.runs = static_cast<int>(core_wall.size());
   c.core_wall = median(core_wall);
@@ -770,7 +759,6 @@ runCase(const Input& input, const Options& o, const l1::Parameters& params, cons
   c.stages = core.front().header.stages;
   c.iterations = core.front().header.iterations;
   c.samples = core.front().header.samples;
-  c.skeleton = toSkeleton(compute.front());
   if (!cli_wall.empty())
     c.cli_wall = median(cli_wall);
   for (const CliResult& r : cli_runs)
