@@ -1,9 +1,9 @@
 /*
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  *
- * assignPointsToNodes and surfaceContacts against brute force: each point goes to its
- * nearest node within that node's limit, and each pair of nodes counts the pairs of their
- * points closer than eps, whatever the thread count.
+ * nearestNodes, assignPointsToNodes and surfaceContacts against brute force: each point has
+ * its nearest node, goes to it within that node's limit, and each pair of nodes counts the
+ * pairs of their points closer than eps, whatever the thread count.
  */
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
 
@@ -44,6 +44,33 @@ TEST(SurfaceAdjacency, PointsGoToTheirNearestNodeWithinItsLimit)
       EXPECT_EQ(got[j], within ? static_cast<int>(best) : -1) << j;
     }
   }
+}
+
+TEST(SurfaceAdjacency, NearestNodesAtAnyDistanceAndNoneWithoutNodes)
+{
+  const Points points = unit::boxCloud(2000, -3.0, 3.0, 4);
+  Points nodes = unit::boxCloud(30, -0.5, 0.5, 5);
+  nodes.push_back(nodes[7]); // a twin: the tie goes to the lower index
+  for (const int threads : {1, 2}) {
+    const auto got = pcl::l1skeleton::nearestNodes(points, nodes, 0.3, threads);
+    ASSERT_EQ(got.size(), points.size());
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      std::size_t best = 0;
+      for (std::size_t v = 1; v < nodes.size(); ++v)
+        if ((nodes[v] - points[j]).squaredNorm() < (nodes[best] - points[j]).squaredNorm())
+          best = v;
+      EXPECT_EQ(got[j].node, static_cast<int>(best)) << j;
+      EXPECT_NEAR(got[j].sqr_distance, (nodes[best] - points[j]).squaredNorm(), 1e-12) << j;
+    }
+    // The limits of assignPointsToNodes, applied to them, are assignPointsToNodes.
+    const std::vector<double> limit(nodes.size(), 1.5);
+    EXPECT_EQ(pcl::l1skeleton::nodesWithinLimits(got, limit),
+              pcl::l1skeleton::assignPointsToNodes(points, nodes, limit, 0.3, threads));
+  }
+  const auto none = pcl::l1skeleton::nearestNodes(points, Points{}, 0.3, 1);
+  ASSERT_EQ(none.size(), points.size());
+  EXPECT_EQ(none[0].node, -1);
+  EXPECT_EQ(pcl::l1skeleton::nodesWithinLimits(none, {}), std::vector<int>(points.size(), -1));
 }
 
 // Brute-force contacts: every pair of points closer than eps, of two different nodes.

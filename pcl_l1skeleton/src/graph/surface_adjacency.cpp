@@ -11,16 +11,12 @@ namespace pcl
 {
 namespace l1skeleton
 {
-std::vector<int>
-assignPointsToNodes(const Points& points,
-                    const Points& nodes,
-                    const std::vector<double>& limit,
-                    double cell,
-                    int threads)
+std::vector<NearestNode>
+nearestNodes(const Points& points, const Points& nodes, double cell, int threads)
 {
-  std::vector<int> node_of(points.size(), -1);
+  std::vector<NearestNode> nearest(points.size());
   if (nodes.empty())
-    return node_of;
+    return nearest;
   UniformGrid grid;
   grid.build(nodes, cell);
   const auto n = static_cast<std::ptrdiff_t>(points.size());
@@ -33,14 +29,36 @@ assignPointsToNodes(const Points& points,
 #pragma omp for schedule(static)
     for (std::ptrdiff_t j = 0; j < n; ++j) {
       grid.nearestKSearch(points[static_cast<std::size_t>(j)], 1, idx, d2);
-      if (idx.empty())
-        continue;
-      const double l = limit[static_cast<std::size_t>(idx[0])];
-      if (d2[0] <= l * l)
-        node_of[static_cast<std::size_t>(j)] = idx[0];
+      if (!idx.empty())
+        nearest[static_cast<std::size_t>(j)] = {idx[0], d2[0]};
     }
   }
+  return nearest;
+}
+
+std::vector<int>
+nodesWithinLimits(const std::vector<NearestNode>& nearest, const std::vector<double>& limit)
+{
+  std::vector<int> node_of(nearest.size(), -1);
+  for (std::size_t j = 0; j < nearest.size(); ++j) {
+    const NearestNode& m = nearest[j];
+    if (m.node < 0)
+      continue;
+    const double l = limit[static_cast<std::size_t>(m.node)];
+    if (m.sqr_distance <= l * l)
+      node_of[j] = m.node;
+  }
   return node_of;
+}
+
+std::vector<int>
+assignPointsToNodes(const Points& points,
+                    const Points& nodes,
+                    const std::vector<double>& limit,
+                    double cell,
+                    int threads)
+{
+  return nodesWithinLimits(nearestNodes(points, nodes, cell, threads), limit);
 }
 
 namespace

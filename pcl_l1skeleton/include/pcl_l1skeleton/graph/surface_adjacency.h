@@ -5,12 +5,35 @@
 
 #include <pcl_l1skeleton/common/point_types.h>
 
+#include <limits>
 #include <vector>
 
 namespace pcl
 {
 namespace l1skeleton
 {
+/** \brief The nearest node of a point and its squared distance. */
+struct NearestNode
+{
+  int node = -1; //!< -1 when there is no node
+  double sqr_distance = std::numeric_limits<double>::infinity();
+};
+
+/** \brief The nearest node of every input point (ties to the lower index), whatever its
+ *  distance: what assignPointsToNodes limits, kept for the passes after it that need the
+ *  same search (recoverResidualBranches).
+ * \param[in] points input points
+ * \param[in] nodes skeleton nodes
+ * \param[in] cell grid cell size for the node search (any positive size gives the same
+ *  answer, not at the same cost)
+ * \param[in] threads number of threads (0: all); the result does not depend on it */
+std::vector<NearestNode>
+nearestNodes(const Points& points, const Points& nodes, double cell, int threads);
+
+/** \brief Per point its nearest node when within that node's limit, else -1. */
+std::vector<int>
+nodesWithinLimits(const std::vector<NearestNode>& nearest, const std::vector<double>& limit);
+
 /** \brief Nearest node of every input point, or -1 when it is farther than the node's
  *  limit (an outlier, or a part of the cloud the skeleton does not reach).
  * \param[in] points input points
