@@ -16,6 +16,7 @@
 #include <pcl_l1skeleton/graph/graph_cleanup.h>
 #include <pcl_l1skeleton/graph/inside_test.h>
 #include <pcl_l1skeleton/graph/junction_refinement.h>
+#include <pcl_l1skeleton/graph/residual_branches.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/spanning_skeleton.h>
 #include <pcl_l1skeleton/graph/surface_adjacency.h>
@@ -371,12 +372,23 @@ skeletonize(const Points& q,
   // scale is h0, every node's smallest, so a join reaches no farther than the first ones.
   if (p.recentering)
     joinFacingPieces(g, result.radius, h0, kNodeSpacingRatio * h0);
-  result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
-                                             nodeQueryCell(result.radius, h0), p.threads);
+  std::vector<NearestNode> nearest =
+      nearestNodes(q, g.nodes, nodeQueryCell(result.radius, h0), p.threads);
+  result.point_to_node = nodesWithinLimits(nearest, outlierLimits(result.radius, h0));
   // A tube that the contraction left without samples (sparse in a non-uniform scan) has
   // its points assigned to no node: a straight one gets a chain of its own.
-  if (recoverUncoveredTubes(g, result.radius, result.point_to_node, q, inside, h0,
-                            kNodeSpacingRatio * h0) > 0)
+  const int tubes = recoverUncoveredTubes(g, result.radius, result.point_to_node, q, inside, h0,
+                                          kNodeSpacingRatio * h0);
+  // A limb a few radii long (a twig) never formed a branch in the contraction: the points of
+  // its far part lie farther from every edge than any tube's own surface.
+  const int limbs = recoverResidualBranches(g, result.radius, q, search, inside, h0,
+                                            kNodeSpacingRatio * h0,
+                                            kRecenteringScaleRatio * h0, p.threads,
+                                            tubes == 0 ? &nearest : nullptr);
+  std::vector<NearestNode>().swap(nearest);
+  PCL_DEBUG("[pcl::L1MedialSkeleton] %d uncovered tubes and %d residual limbs recovered\n", tubes,
+            limbs);
+  if (tubes + limbs > 0)
     result.point_to_node = assignPointsToNodes(q, g.nodes, outlierLimits(result.radius, h0),
                                                nodeQueryCell(result.radius, h0), p.threads);
   result.num_branches = classifyNodes(g, result.type, result.branch);
