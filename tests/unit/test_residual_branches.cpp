@@ -86,15 +86,12 @@ rodSkeleton(std::vector<double>& radius)
 
 TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
 {
-  // A Y of chains with uneven radii and random points around it.
+  // A Y of chains and random points around it.
   Graph g;
   unit::addChain(g, {0, 0, 0}, {0, 0, 1}, 11);
   const int arm = unit::addChain(g, {0.05, 0, 1.05}, {0.6, 0, 1.6}, 8);
   g.edges.push_back({10, arm});
   g.nodes.emplace_back(2, 2, 2); // a node without edges counts as a point
-  std::vector<double> radius;
-  for (std::size_t v = 0; v < g.nodes.size(); ++v)
-    radius.push_back(0.05 + 0.01 * static_cast<double>(v));
   unit::Random rng(7);
   Points q;
   std::vector<int> which;
@@ -105,7 +102,7 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
   }
   const std::vector<std::vector<int>> adj = pcl::l1skeleton::adjacency(g);
   for (const int threads : {1, 2}) {
-    const std::vector<SkeletonDistance> got = distancesToSkeleton(g, radius, q, which, 0.2, threads);
+    const std::vector<SkeletonDistance> got = distancesToSkeleton(g, q, which, 0.2, threads);
     ASSERT_EQ(got.size(), which.size());
     for (std::size_t k = 0; k < which.size(); ++k) {
       const Eigen::Vector3d& p = q[static_cast<std::size_t>(which[k])];
@@ -113,19 +110,17 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
       for (std::size_t w = 1; w < g.nodes.size(); ++w)
         if ((g.nodes[w] - p).norm() < (g.nodes[v] - p).norm())
           v = w;
-      double best = (g.nodes[v] - p).norm(), r = radius[v];
+      double best = (g.nodes[v] - p).norm();
       int node = static_cast<int>(v);
       for (const int w : adj[v]) {
         double t = 0.0;
         const double d = segmentDistance(p, g.nodes[v], g.nodes[static_cast<std::size_t>(w)], t);
         if (d < best) {
           best = d;
-          r = (1.0 - t) * radius[v] + t * radius[static_cast<std::size_t>(w)];
           node = t <= 0.5 ? static_cast<int>(v) : w;
         }
       }
       EXPECT_NEAR(got[k].distance, best, 1e-12) << k;
-      EXPECT_NEAR(got[k].radius, r, 1e-12) << k;
       EXPECT_EQ(got[k].node, node) << k;
     }
   }
@@ -134,7 +129,7 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
 TEST(DistancesToSkeleton, InfiniteWithoutNodes)
 {
   const Points q{{0, 0, 0}, {1, 1, 1}};
-  const std::vector<SkeletonDistance> got = distancesToSkeleton(Graph{}, {}, q, {0, 1}, 0.1, 1);
+  const std::vector<SkeletonDistance> got = distancesToSkeleton(Graph{}, q, {0, 1}, 0.1, 1);
   ASSERT_EQ(got.size(), 2u);
   for (const SkeletonDistance& d : got) {
     EXPECT_TRUE(std::isinf(d.distance));

@@ -103,7 +103,7 @@ limbOf(const std::vector<int>& members,
        const std::vector<SkeletonDistance>& distance, // per member
        const Graph& g,
        const std::vector<std::vector<int>>& adj,
-       const std::vector<double>& radius,
+       const std::vector<double>& surface, // per node its surface radius
        const Points& q,
        const InsideTest& inside,
        double h0)
@@ -144,7 +144,7 @@ limbOf(const std::vector<int>& members,
         if (s <= 0.0 || d.norm() > kMaxLengthRatio * h0)
           continue;
         const double perp = (d - s * back).norm();
-        if (perp <= radius[v] && perp < best_perp) {
+        if (perp <= surface[v] && perp < best_perp) {
           from = static_cast<int>(v);
           best_perp = perp;
         }
@@ -172,7 +172,7 @@ limbOf(const std::vector<int>& members,
     rho.push_back((d - d.dot(u) * u).norm());
   }
   const double r = upperMedian(std::move(rho), 0.0);
-  const double r_from = radius[static_cast<std::size_t>(from)];
+  const double r_from = surface[static_cast<std::size_t>(from)];
   const double length = reach - r; // the farthest point is on the cap, a radius past the end
   // A limb is short: the contraction found every longer one (a lost long tube is
   // recoverUncoveredTubes' case).
@@ -206,7 +206,6 @@ limbOf(const std::vector<int>& members,
 
 std::vector<SkeletonDistance>
 distancesToSkeleton(const Graph& g,
-                    const std::vector<double>& radius,
                     const Points& q,
                     const std::vector<int>& which,
                     double cell,
@@ -248,7 +247,6 @@ distancesToSkeleton(const Graph& g,
       const int v = idx[0];
       double best2 = d2[0];
       best.node = v;
-      best.radius = radius[static_cast<std::size_t>(v)];
       for (const int w : adj[static_cast<std::size_t>(v)]) {
         double t = 0.0;
         const double s2 = pointSegmentSqrDistance(p, g.nodes[static_cast<std::size_t>(v)],
@@ -256,8 +254,6 @@ distancesToSkeleton(const Graph& g,
         if (s2 < best2) {
           best2 = s2;
           best.node = t <= 0.5 ? v : w;
-          best.radius = (1.0 - t) * radius[static_cast<std::size_t>(v)] +
-                        t * radius[static_cast<std::size_t>(w)];
         }
       }
       best.distance = std::sqrt(best2);
@@ -286,10 +282,11 @@ recoverResidualBranches(Graph& g,
     if (q[j].allFinite())
       candidates.push_back(static_cast<int>(j));
   int added = 0;
-  // Per node the radius of the surface it explains: the median distance of the points
-  // nearest to it. The nodes' radius (InsideTest or the ellipse fits) is not that where the
-  // fits are refused: a junction of the tree's trunk and its limbs keeps a local radius of a
-  // third of the trunk's, and twice it leaves half the trunk's surface unexplained.
+  // Per node the radius of the surface it explains: a low quantile of the distances of the
+  // points nearest to it. The nodes' radius (InsideTest or the ellipse fits) is not that
+  // where the fits are refused: a junction of the tree's trunk and its limbs keeps a local
+  // radius of a third of the trunk's, and twice it leaves half the trunk's surface
+  // unexplained.
   std::vector<double> surface(g.nodes.size(), 0.0);
   std::size_t measured = 0; // nodes below this have their surface radius
   std::vector<char> used(q.size(), 0); // points of the clusters that got a branch
@@ -297,7 +294,7 @@ recoverResidualBranches(Graph& g,
     // The first round lists every point, in order: the caller's nearest nodes are theirs.
     const bool reuse = round == 0 && nearest && nearest->size() == q.size() && candidates.size() == q.size();
     const std::vector<SkeletonDistance> distance =
-        distancesToSkeleton(g, radius, q, candidates, 2.0 * h0, threads, reuse ? nearest : nullptr);
+        distancesToSkeleton(g, q, candidates, 2.0 * h0, threads, reuse ? nearest : nullptr);
     {
       std::vector<std::vector<double>> near(g.nodes.size() - measured);
       for (const SkeletonDistance& d : distance)

@@ -19,8 +19,7 @@ namespace l1skeleton
 struct SkeletonDistance
 {
   double distance = std::numeric_limits<double>::infinity(); //!< to the nearest point of an edge
-  double radius = 0.0; //!< the nodes' radius there, interpolated along the edge
-  int node = -1;       //!< the end of that edge nearer the nearest point (-1: no node)
+  int node = -1; //!< the end of that edge nearer the nearest point (-1: no node)
 };
 
 /** \brief For each listed input point, the nearest point of the edges at its nearest node
@@ -28,7 +27,6 @@ struct SkeletonDistance
  *  whose nodes lie a fraction of a tube radius apart along its branches that is the
  *  nearest point of the whole skeleton, except where two branches pass closer than that.
  * \param[in] graph the skeleton
- * \param[in] radius per node its radius
  * \param[in] points the input points
  * \param[in] which the indices of the points to measure
  * \param[in] cell the grid cell of the node search (any positive size gives the same answer)
@@ -39,7 +37,6 @@ struct SkeletonDistance
  *  graph has no node */
 std::vector<SkeletonDistance>
 distancesToSkeleton(const Graph& graph,
-                    const std::vector<double>& radius,
                     const Points& points,
                     const std::vector<int>& which,
                     double cell,
