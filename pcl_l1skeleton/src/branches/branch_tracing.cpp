@@ -2,8 +2,10 @@
  * pcl_l1skeleton: L1-medial skeleton of point clouds (Huang et al., SIGGRAPH 2013).
  */
 #include <pcl_l1skeleton/branches/branch_tracing.h>
+#include <pcl_l1skeleton/common/segment_distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -69,10 +71,8 @@ traceOneWay(const TracingInput& in,
 double
 distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
+  double t = 0.0;
+  return std::sqrt(pointSegmentSqrDistance(p, a, b, t));
 }
 } // namespace
 

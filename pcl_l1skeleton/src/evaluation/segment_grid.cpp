@@ -31,18 +31,6 @@ cellCount(const Eigen::Vector3d& extent, double cell)
 }
 } // namespace
 
-double
-pointSegmentSqrDistance(const Eigen::Vector3d& p,
-                        const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b,
-                        double& t)
-{
-  const Eigen::Vector3d d = b - a;
-  const double dd = d.squaredNorm();
-  t = dd > 0.0 ? std::clamp((p - a).dot(d) / dd, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).squaredNorm();
-}
-
 void
 SegmentGrid::build(const std::vector<Eigen::Vector3d>& starts,
                    const std::vector<Eigen::Vector3d>& ends)

@@ -3,6 +3,8 @@
  */
 #pragma once
 
+#include <pcl_l1skeleton/common/segment_distance.h>
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -15,17 +17,8 @@ namespace l1skeleton
 {
 namespace evaluation
 {
-/** \brief The closest point of segment [a, b] to p, as the parameter t in [0, 1] of
- *  a + t (b - a). A degenerate segment (a == b) gives t = 0.
- * \param[in] p the query point
- * \param[in] a, b the segment's end points
- * \param[out] t the parameter of the closest point
- * \return the squared distance from p to the segment */
-double
-pointSegmentSqrDistance(const Eigen::Vector3d& p,
-                        const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b,
-                        double& t);
+// The segment distance the grid measures, shared with the library's core.
+using pcl::l1skeleton::pointSegmentSqrDistance;
 
 /** \brief The nearest of a fixed set of 3D segments to a query point, exactly.
  *
