@@ -47,31 +47,37 @@ segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen:
   return (a + t * d - p).norm();
 }
 
-// The rod's surface, and the twig's where it is outside the rod (a union of two tubes).
+// The rod's surface and, when length > 0, that of a limb from the joint along direction where
+// it is outside the rod (a union of two tubes), with a rounded tip when capped.
 Points
-rodWithTwig(unit::Random& rng, bool twig)
+rodWithLimb(unit::Random& rng, const Eigen::Vector3d& direction, double length, double radius,
+            int count, bool capped)
 {
   Points rod, limb, q;
   unit::addTubeSurface(rod, {0, 0, 0}, {0, 0, 2}, kRod, 6000, rng);
-  if (twig)
-    unit::addTubeSurface(limb, kJoint, kJoint + kTwigLength * kTwigDirection, kTwig, 1100, rng);
+  const Eigen::Vector3d tip = kJoint + length * direction;
+  if (length > 0.0)
+    unit::addTubeSurface(limb, kJoint, tip, radius, count, rng);
   double t = 0.0;
   for (const Eigen::Vector3d& p : rod)
-    if (!twig || segmentDistance(p, kJoint, kJoint + kTwigLength * kTwigDirection, t) > kTwig)
+    if (!(length > 0.0) || segmentDistance(p, kJoint, tip, t) > radius)
       q.push_back(p);
   for (const Eigen::Vector3d& p : limb)
     if (std::hypot(p.x(), p.y()) > kRod)
       q.push_back(p);
-  // The twig's rounded tip, as scans of the synthetic shapes have.
-  if (twig)
-    for (int j = 0; j < 160; ++j) {
-      Eigen::Vector3d v(rng.normal(), rng.normal(), rng.normal());
-      v.normalize();
-      if (v.dot(kTwigDirection) < 0.0)
-        v = -v;
-      q.push_back(kJoint + kTwigLength * kTwigDirection + kTwig * v);
-    }
+  for (int j = 0; capped && j < count / 7; ++j) {
+    Eigen::Vector3d v(rng.normal(), rng.normal(), rng.normal());
+    v.normalize();
+    q.push_back(tip + radius * (v.dot(direction) < 0.0 ? Eigen::Vector3d(-v) : v));
+  }
   return q;
+}
+
+// The rod with the capped twig, or alone.
+Points
+rodWithTwig(unit::Random& rng, bool twig)
+{
+  return rodWithLimb(rng, kTwigDirection, twig ? kTwigLength : 0.0, kTwig, 1100, true);
 }
 
 // The rod's skeleton: nodes 0.05 apart along its axis, each with the rod's radius.
@@ -229,17 +235,8 @@ TEST(RecoverResidualBranches, NothingForABumpOrALongLostTube)
   // contraction misses (recoverUncoveredTubes' case), so it is left alone here.
   for (const double length : {0.12, 0.9}) {
     unit::Random rng(35);
-    Points rod, limb, q;
-    unit::addTubeSurface(rod, {0, 0, 0}, {0, 0, 2}, kRod, 6000, rng);
-    unit::addTubeSurface(limb, kJoint, kJoint + length * Eigen::Vector3d::UnitX(), kTwig,
-                         static_cast<int>(2400 * length), rng);
-    double t = 0.0;
-    for (const Eigen::Vector3d& p : rod)
-      if (segmentDistance(p, kJoint, kJoint + length * Eigen::Vector3d::UnitX(), t) > kTwig)
-        q.push_back(p);
-    for (const Eigen::Vector3d& p : limb)
-      if (std::hypot(p.x(), p.y()) > kRod)
-        q.push_back(p);
+    const Points q = rodWithLimb(rng, Eigen::Vector3d::UnitX(), length, kTwig,
+                                 static_cast<int>(2400 * length), false);
     std::vector<double> radius;
     Graph g = rodSkeleton(radius);
     const GridSearch search(q, 0.05);
