@@ -384,8 +384,9 @@ skeletonize(const Points& q,
   const int limbs = recoverResidualBranches(g, result.radius, q, search, inside, h0,
                                             kNodeSpacingRatio * h0,
                                             kRecenteringScaleRatio * h0, p.threads,
-                                            tubes == 0 ? &nearest : nullptr);
-  std::vector<NearestNode>().swap(nearest);
+                                            tubes == 0 ? std::move(nearest)
+                                                       : std::vector<NearestNode>{});
+  std::vector<NearestNode>().swap(nearest); // moved from, or unused after a new tube
   PCL_DEBUG("[pcl::L1MedialSkeleton] %d uncovered tubes and %d residual limbs recovered\n", tubes,
             limbs);
   if (tubes + limbs > 0)

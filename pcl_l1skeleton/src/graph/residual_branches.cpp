@@ -5,6 +5,7 @@
 #include <pcl_l1skeleton/common/linked_components.h>
 #include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/common/parallel.h>
+#include <pcl_l1skeleton/common/segment_distance.h>
 #include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/straight_chain.h>
@@ -76,18 +77,6 @@ constexpr double kPi = 3.14159265358979323846;
 // A new branch makes at least 30 degrees with every edge at the node it grows from (the
 // synthetic tree's branches leave at 40 degrees or more).
 constexpr double kMaxParallelCosine = 0.866;
-
-double
-pointSegmentSqrDistance(const Eigen::Vector3d& p,
-                        const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b,
-                        double& t)
-{
-  const Eigen::Vector3d d = b - a;
-  const double len2 = d.squaredNorm();
-  t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).squaredNorm();
-}
 
 // A limb's new branch: from the node it grows from to its end, with the limb's radius.
 struct Limb
@@ -273,7 +262,7 @@ recoverResidualBranches(Graph& g,
                         double node_spacing,
                         double min_scale,
                         int threads,
-                        const std::vector<NearestNode>* nearest)
+                        std::vector<NearestNode> nearest)
 {
   if (!(h0 > 0.0) || !(node_spacing > 0.0) || g.edges.empty())
     return 0;
@@ -292,9 +281,10 @@ recoverResidualBranches(Graph& g,
   std::vector<char> used(q.size(), 0); // points of the clusters that got a branch
   for (int round = 0; round < kMaxRounds; ++round) {
     // The first round lists every point, in order: the caller's nearest nodes are theirs.
-    const bool reuse = round == 0 && nearest && nearest->size() == q.size() && candidates.size() == q.size();
+    const bool reuse = round == 0 && nearest.size() == q.size() && candidates.size() == q.size();
     const std::vector<SkeletonDistance> distance =
-        distancesToSkeleton(g, q, candidates, 2.0 * h0, threads, reuse ? nearest : nullptr);
+        distancesToSkeleton(g, q, candidates, 2.0 * h0, threads, reuse ? &nearest : nullptr);
+    std::vector<NearestNode>().swap(nearest);
     {
       std::vector<std::vector<double>> near(g.nodes.size() - measured);
       for (const SkeletonDistance& d : distance)

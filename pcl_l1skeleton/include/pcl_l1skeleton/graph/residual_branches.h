@@ -77,8 +77,10 @@ distancesToSkeleton(const Graph& graph,
  * \param[in] node_spacing spacing of the new branches' nodes
  * \param[in] min_scale the smallest scale of the re-centering's fits (recenterSkeleton)
  * \param[in] threads number of threads (0: all); the result does not depend on it
- * \param[in] nearest when given, per input point its nearest node of graph as it is
- *  (nearestNodes): the first round's search, which the caller's point map made already
+ * \param[in] nearest empty, or per input point its nearest node of graph as it is
+ *  (nearestNodes): the first round's search, which the caller's point map made already.
+ *  Taken by value and freed once used, so that the caller can move it in and the array
+ *  does not outlive its use (it is 16 bytes per point, at the graph phase's peak)
  * \return the number of branches added */
 int
 recoverResidualBranches(Graph& graph,
@@ -90,7 +92,7 @@ recoverResidualBranches(Graph& graph,
                         double node_spacing,
                         double min_scale,
                         int threads,
-                        const std::vector<NearestNode>* nearest = nullptr);
+                        std::vector<NearestNode> nearest = {});
 
 } // namespace l1skeleton
 } // namespace pcl
