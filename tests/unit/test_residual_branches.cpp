@@ -246,18 +246,6 @@ TEST(RecoverResidualBranches, NothingForABumpOrALongLostTube)
   }
 }
 
-TEST(RecoverResidualBranches, NothingForALimbThickerThanItsParent)
-{
-  // A capped limb twice as thick as the rod: a bulge of a thick junction, not a twig.
-  unit::Random rng(39);
-  const Points q = rodWithLimb(rng, Eigen::Vector3d::UnitX(), 0.45, 2.0 * kRod, 2800, true);
-  std::vector<double> radius;
-  Graph g = rodSkeleton(radius);
-  const GridSearch search(q, 0.05);
-  const InsideTest inside(search);
-  EXPECT_EQ(recoverResidualBranches(g, radius, q, search, inside, kH0, 0.5 * kH0, 0.5 * kH0, 1), 0);
-}
-
 TEST(RecoverResidualBranches, NothingForAFlatFin)
 {
   // A flat strip standing out of the rod, as dense as its surface: residual and linked, but

@@ -63,12 +63,6 @@ constexpr std::size_t kMinSurfacePoints = 8;
 constexpr double kSurfaceQuantile = 0.35;
 // And at most this many h0 long.
 constexpr double kMaxLengthRatio = 2.0;
-// Its radius is at most this many surface radii of its node. The node's is a low quantile
-// and the limb's a median about a line through its cap, so a twig as thick as its parent
-// reads up to 1.1 times it on the 20K tree. Over method seeds 0-7 of the 20K report this
-// passed 271 cases instead of 269 (clean+noise 110 instead of 109), and 139 instead of 137
-// over seeds 0-3 at 100K: it refuses the bulges of the noisy figure's hips.
-constexpr double kMaxRadiusRatio = 1.25;
 // Sectors round a new branch's axis, of which at least kMinSectorsHeld hold kMinSectorPoints
 // of its points or more. On the 20K report's scans the tree's twigs fill 10 to 12 of 12, while
 // the residual patches of the fully degraded ladder and cube (noise, outliers, one view)
@@ -170,10 +164,8 @@ limbOf(const std::vector<int>& members,
   const double r_from = surface[static_cast<std::size_t>(from)];
   const double length = reach - r; // the farthest point is on the cap, a radius past the end
   // A limb is short: the contraction found every longer one (a lost long tube is
-  // recoverUncoveredTubes' case). And it is not thicker than its parent: a bulge of a thick
-  // junction (a figure's hips) is.
-  if (!(r > 0.0) || !(length >= kMinLengthRadii * r_from) || length > kMaxLengthRatio * h0 ||
-      r > kMaxRadiusRatio * r_from)
+  // recoverUncoveredTubes' case).
+  if (!(r > 0.0) || !(length >= kMinLengthRadii * r_from) || length > kMaxLengthRatio * h0)
     return limb;
   const Eigen::Vector3d end = origin + length * u;
   if (!inside.segmentInside(origin, r_from, end, r))

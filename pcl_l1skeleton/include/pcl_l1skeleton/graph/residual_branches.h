@@ -58,8 +58,7 @@ distancesToSkeleton(const Graph& graph,
  * whose surface radius that line passes within), or else from that nearest node, to the
  * farthest point stepped back by the cluster's radius about the branch (the cap). It is
  * laid when it is at least 2 surface radii of its node long and at most 2 h0 long (the
- * contraction found every longer limb; a lost long tube is recoverUncoveredTubes' case), is
- * at most 1.25 times as thick (not a bulge of a thick junction),
+ * contraction found every longer limb; a lost long tube is recoverUncoveredTubes' case),
  * makes 30 degrees or more with every edge at its node (residual points along an edge's
  * line are that tube, badly explained), stays inside the data (InsideTest), and has points
  * in 8 of 12 sectors round its axis (a tube, not a patch of one side of a noisy one-sided
