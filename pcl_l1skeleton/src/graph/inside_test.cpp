@@ -18,6 +18,8 @@ constexpr int kRadiusNeighbors = 24;
 constexpr double kProbeRadiusRatio = 1.5;
 // A probe is inside when it sees at least this fraction of what the ends see.
 constexpr double kMinCountRatio = 0.2;
+// Probes along an edge, whatever its length: enough for any edge the graph steps lay.
+constexpr int kMaxSteps = 64;
 } // namespace
 
 double
@@ -50,8 +52,13 @@ InsideTest::segmentInside(const Eigen::Vector3d& a, double ra, const Eigen::Vect
   const double probe = kProbeRadiusRatio * r;
   const double reference =
       static_cast<double>(std::min(countWithin(a, probe), countWithin(b, probe)));
-  const int probes = static_cast<int>(std::ceil(length / (0.5 * std::min(std::max(ra, 1e-12), std::max(rb, 1e-12)))));
-  const int steps = std::min(std::max(probes, 2), 64);
+  // Probes half the smaller radius apart, at least 2 and at most kMaxSteps steps. The count
+  // is clamped as a double: a radius near 0 (duplicated points) makes the ratio overflow an
+  // int, and the cast of such a value is undefined.
+  const double spacing = 0.5 * std::max(std::min(ra, rb), 1e-12);
+  const double probes = std::ceil(length / spacing);
+  const int steps =
+      probes < kMaxSteps ? std::max(static_cast<int>(probes), 2) : kMaxSteps; // NaN: kMaxSteps
   for (int k = 1; k < steps; ++k) {
     const double t = static_cast<double>(k) / steps;
     const Eigen::Vector3d p = a + t * (b - a);
