@@ -24,6 +24,7 @@
 namespace
 {
 using pcl::l1skeleton::distancesToSkeleton;
+using pcl::l1skeleton::nearestNodes;
 using pcl::l1skeleton::Graph;
 using pcl::l1skeleton::GridSearch;
 using pcl::l1skeleton::InsideTest;
@@ -108,7 +109,8 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
   }
   const std::vector<std::vector<int>> adj = pcl::l1skeleton::adjacency(g);
   for (const int threads : {1, 2}) {
-    const std::vector<SkeletonDistance> got = distancesToSkeleton(g, q, which, 0.2, threads);
+    const std::vector<SkeletonDistance> got =
+        distancesToSkeleton(g, q, &which, nearestNodes(q, which, g.nodes, 0.2, threads), threads);
     ASSERT_EQ(got.size(), which.size());
     for (std::size_t k = 0; k < which.size(); ++k) {
       const Eigen::Vector3d& p = q[static_cast<std::size_t>(which[k])];
@@ -126,7 +128,7 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
           node = t <= 0.5 ? static_cast<int>(v) : w;
         }
       }
-      EXPECT_NEAR(got[k].distance, best, 1e-12) << k;
+      EXPECT_NEAR(std::sqrt(got[k].sqr_distance), best, 1e-12) << k;
       EXPECT_EQ(got[k].node, node) << k;
     }
   }
@@ -135,10 +137,12 @@ TEST(DistancesToSkeleton, TheNearestNodesEdgesAgainstBruteForce)
 TEST(DistancesToSkeleton, InfiniteWithoutNodes)
 {
   const Points q{{0, 0, 0}, {1, 1, 1}};
-  const std::vector<SkeletonDistance> got = distancesToSkeleton(Graph{}, q, {0, 1}, 0.1, 1);
+  const std::vector<int> which{0, 1};
+  const std::vector<SkeletonDistance> got =
+      distancesToSkeleton(Graph{}, q, &which, nearestNodes(q, which, Points{}, 0.1, 1), 1);
   ASSERT_EQ(got.size(), 2u);
   for (const SkeletonDistance& d : got) {
-    EXPECT_TRUE(std::isinf(d.distance));
+    EXPECT_TRUE(std::isinf(d.sqr_distance));
     EXPECT_EQ(d.node, -1);
   }
 }

@@ -73,6 +73,31 @@ TEST(SurfaceAdjacency, NearestNodesAtAnyDistanceAndNoneWithoutNodes)
   EXPECT_EQ(pcl::l1skeleton::nodesWithinLimits(none, {}), std::vector<int>(points.size(), -1));
 }
 
+TEST(SurfaceAdjacency, NearestNodesOfAListAreThoseOfItsPoints)
+{
+  // A list out of order, with a repeat: entry k is the all-points result at which[k].
+  const Points points = unit::boxCloud(2000, -3.0, 3.0, 6);
+  const Points nodes = unit::boxCloud(40, -1.0, 1.0, 8);
+  std::vector<int> which;
+  for (int j = 1999; j >= 0; j -= 3)
+    which.push_back(j);
+  which.push_back(which.front());
+  for (const int threads : {1, 2}) {
+    const auto all = pcl::l1skeleton::nearestNodes(points, nodes, 0.3, threads);
+    const auto listed = pcl::l1skeleton::nearestNodes(points, which, nodes, 0.7, threads);
+    ASSERT_EQ(listed.size(), which.size());
+    for (std::size_t k = 0; k < which.size(); ++k) {
+      const auto& want = all[static_cast<std::size_t>(which[k])];
+      EXPECT_EQ(listed[k].node, want.node) << k;
+      EXPECT_EQ(listed[k].sqr_distance, want.sqr_distance) << k;
+    }
+  }
+  EXPECT_TRUE(pcl::l1skeleton::nearestNodes(points, std::vector<int>{}, nodes, 0.3, 1).empty());
+  const auto none = pcl::l1skeleton::nearestNodes(points, which, Points{}, 0.3, 1);
+  ASSERT_EQ(none.size(), which.size());
+  EXPECT_EQ(none.back().node, -1);
+}
+
 // Brute-force contacts: every pair of points closer than eps, of two different nodes.
 std::map<Edge, int>
 bruteForceContacts(const Points& points, const std::vector<int>& node_of, double eps)

@@ -6,7 +6,6 @@
 #include <pcl_l1skeleton/common/order_statistics.h>
 #include <pcl_l1skeleton/common/parallel.h>
 #include <pcl_l1skeleton/common/segment_distance.h>
-#include <pcl_l1skeleton/common/uniform_grid.h>
 #include <pcl_l1skeleton/graph/skeleton_topology.h>
 #include <pcl_l1skeleton/graph/straight_chain.h>
 #include <pcl_l1skeleton/recentering/recenter_skeleton.h>
@@ -101,7 +100,7 @@ limbOf(const std::vector<int>& members,
   // It grows from the node nearest to it, towards the point of it farthest from that node.
   std::size_t nearest = 0;
   for (std::size_t k = 1; k < members.size(); ++k)
-    if (distance[k].distance < distance[nearest].distance)
+    if (distance[k].sqr_distance < distance[nearest].sqr_distance)
       nearest = k;
   int from = distance[nearest].node;
   if (from < 0)
@@ -196,60 +195,36 @@ limbOf(const std::vector<int>& members,
 std::vector<SkeletonDistance>
 distancesToSkeleton(const Graph& g,
                     const Points& q,
-                    const std::vector<int>& which,
-                    double cell,
-                    int threads,
-                    const std::vector<NearestNode>* nearest)
+                    const std::vector<int>* which,
+                    std::vector<NearestNode> nearest,
+                    int threads)
 {
-  std::vector<SkeletonDistance> out(which.size());
-  if (g.nodes.empty() || which.empty() || !(cell > 0.0))
-    return out;
   const std::vector<std::vector<int>> adj = adjacency(g);
-  UniformGrid grid;
-  if (!nearest)
-    grid.build(g.nodes, cell);
-  const auto n = static_cast<std::ptrdiff_t>(which.size());
+  const auto n = static_cast<std::ptrdiff_t>(nearest.size());
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
-#pragma omp parallel num_threads(nthreads) if (n > 2000)
-  {
-    std::vector<int> idx;
-    std::vector<double> d2;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d& p = q[static_cast<std::size_t>(which[static_cast<std::size_t>(k)])];
-      if (nearest) {
-        const NearestNode& m = (*nearest)[static_cast<std::size_t>(k)];
-        if (m.node < 0)
-          continue;
-        idx.assign(1, m.node);
-        d2.assign(1, m.sqr_distance);
-      } else {
-        grid.nearestKSearch(p, 1, idx, d2);
-        if (idx.empty())
-          continue;
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (n > 2000)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    NearestNode& m = nearest[static_cast<std::size_t>(k)];
+    if (m.node < 0)
+      continue;
+    const Eigen::Vector3d& p =
+        q[which ? static_cast<std::size_t>((*which)[static_cast<std::size_t>(k)]) : static_cast<std::size_t>(k)];
+    // The edges at the nearest node: on a skeleton whose nodes are a fraction of a radius
+    // apart along its branches, the nearest edge is one of them but where two branches
+    // pass closer than their node spacing.
+    const int v = m.node;
+    for (const int w : adj[static_cast<std::size_t>(v)]) {
+      double t = 0.0;
+      const double s2 = pointSegmentSqrDistance(p, g.nodes[static_cast<std::size_t>(v)],
+                                                g.nodes[static_cast<std::size_t>(w)], t);
+      if (s2 < m.sqr_distance) {
+        m.sqr_distance = s2;
+        m.node = t <= 0.5 ? v : w;
       }
-      // The edges at the nearest node: on a skeleton whose nodes are a fraction of a radius
-      // apart along its branches, the nearest edge is one of them but where two branches
-      // pass closer than their node spacing.
-      SkeletonDistance best;
-      const int v = idx[0];
-      double best2 = d2[0];
-      best.node = v;
-      for (const int w : adj[static_cast<std::size_t>(v)]) {
-        double t = 0.0;
-        const double s2 = pointSegmentSqrDistance(p, g.nodes[static_cast<std::size_t>(v)],
-                                                  g.nodes[static_cast<std::size_t>(w)], t);
-        if (s2 < best2) {
-          best2 = s2;
-          best.node = t <= 0.5 ? v : w;
-        }
-      }
-      best.distance = std::sqrt(best2);
-      out[static_cast<std::size_t>(k)] = best;
     }
   }
-  return out;
+  return nearest;
 }
 
 int
@@ -266,10 +241,15 @@ recoverResidualBranches(Graph& g,
 {
   if (!(h0 > 0.0) || !(node_spacing > 0.0) || g.edges.empty())
     return 0;
+  // The first round measures every point (listed only when some are not finite); the later
+  // ones only those still residual.
+  const bool all_finite =
+      std::all_of(q.begin(), q.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); });
   std::vector<int> candidates;
-  for (std::size_t j = 0; j < q.size(); ++j)
-    if (q[j].allFinite())
-      candidates.push_back(static_cast<int>(j));
+  if (!all_finite)
+    for (std::size_t j = 0; j < q.size(); ++j)
+      if (q[j].allFinite())
+        candidates.push_back(static_cast<int>(j));
   int added = 0;
   // Per node the radius of the surface it explains: a low quantile of the distances of the
   // points nearest to it. The nodes' radius (InsideTest or the ellipse fits) is not that
@@ -280,23 +260,30 @@ recoverResidualBranches(Graph& g,
   std::size_t measured = 0; // nodes below this have their surface radius
   std::vector<char> used(q.size(), 0); // points of the clusters that got a branch
   for (int round = 0; round < kMaxRounds; ++round) {
-    // The first round lists every point, in order: the caller's nearest nodes are theirs.
-    const bool reuse = round == 0 && nearest.size() == q.size() && candidates.size() == q.size();
+    const std::vector<int>* which = round == 0 && all_finite ? nullptr : &candidates;
+    // The caller's nearest nodes serve the first round when it measures every point.
+    if (which || nearest.size() != q.size())
+      nearest = which ? nearestNodes(q, *which, g.nodes, 2.0 * h0, threads)
+                      : nearestNodes(q, g.nodes, 2.0 * h0, threads);
     const std::vector<SkeletonDistance> distance =
-        distancesToSkeleton(g, q, candidates, 2.0 * h0, threads, reuse ? &nearest : nullptr);
-    std::vector<NearestNode>().swap(nearest);
+        distancesToSkeleton(g, q, which, std::move(nearest), threads);
+    nearest.clear(); // moved from: valid but unspecified
+    const auto pointAt = [&](std::size_t k) {
+      return which ? (*which)[k] : static_cast<int>(k);
+    };
     {
+      // Squared distances: their order, and so the quantile's, is the distances' own.
       std::vector<std::vector<double>> near(g.nodes.size() - measured);
       for (const SkeletonDistance& d : distance)
         if (d.node >= 0 && static_cast<std::size_t>(d.node) >= measured)
-          near[static_cast<std::size_t>(d.node) - measured].push_back(d.distance);
+          near[static_cast<std::size_t>(d.node) - measured].push_back(d.sqr_distance);
       surface.resize(g.nodes.size());
       for (std::size_t v = measured; v < g.nodes.size(); ++v) {
         std::vector<double>& x = near[v - measured];
         if (x.size() >= kMinSurfacePoints) {
           const auto at = static_cast<std::size_t>(kSurfaceQuantile * static_cast<double>(x.size()));
           std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(at), x.end());
-          surface[v] = x[at];
+          surface[v] = std::sqrt(x[at]);
         } else {
           surface[v] = radius[v];
         }
@@ -306,12 +293,13 @@ recoverResidualBranches(Graph& g,
     std::vector<int> residual;
     std::vector<SkeletonDistance> residual_distance;
     Points residual_points;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
+    for (std::size_t k = 0; k < distance.size(); ++k) {
       const SkeletonDistance& d = distance[k];
-      if (d.node >= 0 && d.distance > kResidualRadii * surface[static_cast<std::size_t>(d.node)]) {
-        residual.push_back(candidates[k]);
+      if (d.node >= 0 &&
+          std::sqrt(d.sqr_distance) > kResidualRadii * surface[static_cast<std::size_t>(d.node)]) {
+        residual.push_back(pointAt(k));
         residual_distance.push_back(d);
-        residual_points.push_back(q[static_cast<std::size_t>(candidates[k])]);
+        residual_points.push_back(q[static_cast<std::size_t>(pointAt(k))]);
       }
     }
     candidates = residual; // an explained point stays explained: edges are only added

@@ -11,15 +11,19 @@ namespace pcl
 {
 namespace l1skeleton
 {
-std::vector<NearestNode>
-nearestNodes(const Points& points, const Points& nodes, double cell, int threads)
+namespace
 {
-  std::vector<NearestNode> nearest(points.size());
+// The nearest node of points[pointOf(k)] for k < count, in order.
+template <typename PointOf>
+std::vector<NearestNode>
+nearestNodesOf(const Points& points, std::size_t count, PointOf pointOf, const Points& nodes, double cell, int threads)
+{
+  std::vector<NearestNode> nearest(count);
   if (nodes.empty())
     return nearest;
   UniformGrid grid;
   grid.build(nodes, cell);
-  const auto n = static_cast<std::ptrdiff_t>(points.size());
+  const auto n = static_cast<std::ptrdiff_t>(count);
   const int nthreads = resolveThreads(threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads) if (n > 2000)
@@ -27,13 +31,32 @@ nearestNodes(const Points& points, const Points& nodes, double cell, int threads
     std::vector<int> idx;
     std::vector<double> d2;
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t j = 0; j < n; ++j) {
-      grid.nearestKSearch(points[static_cast<std::size_t>(j)], 1, idx, d2);
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      grid.nearestKSearch(points[pointOf(static_cast<std::size_t>(k))], 1, idx, d2);
       if (!idx.empty())
-        nearest[static_cast<std::size_t>(j)] = {idx[0], d2[0]};
+        nearest[static_cast<std::size_t>(k)] = {idx[0], d2[0]};
     }
   }
   return nearest;
+}
+} // namespace
+
+std::vector<NearestNode>
+nearestNodes(const Points& points, const Points& nodes, double cell, int threads)
+{
+  return nearestNodesOf(points, points.size(), [](std::size_t k) { return k; }, nodes, cell, threads);
+}
+
+std::vector<NearestNode>
+nearestNodes(const Points& points,
+             const std::vector<int>& which,
+             const Points& nodes,
+             double cell,
+             int threads)
+{
+  return nearestNodesOf(
+      points, which.size(), [&](std::size_t k) { return static_cast<std::size_t>(which[k]); }, nodes,
+      cell, threads);
 }
 
 std::vector<int>

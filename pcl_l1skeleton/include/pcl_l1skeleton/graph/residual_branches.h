@@ -15,33 +15,31 @@ namespace pcl
 {
 namespace l1skeleton
 {
-/** \brief Where an input point lies from a skeleton: the nearest point of its edges. */
-struct SkeletonDistance
-{
-  double distance = std::numeric_limits<double>::infinity(); //!< to the nearest point of an edge
-  int node = -1; //!< the end of that edge nearer the nearest point (-1: no node)
-};
+/** \brief Where an input point lies from a skeleton: the nearest point of its edges, given
+ *  as the end of that edge nearer to it (node, -1 when the skeleton has no node) and the
+ *  squared distance to it (sqr_distance). It has the layout of NearestNode, whose array
+ *  distancesToSkeleton turns into these in place. */
+using SkeletonDistance = NearestNode;
 
 /** \brief For each listed input point, the nearest point of the edges at its nearest node
- *  (ties to the lower node index; a node without edges counts as a point). On a skeleton
- *  whose nodes lie a fraction of a tube radius apart along its branches that is the
- *  nearest point of the whole skeleton, except where two branches pass closer than that.
+ *  (a node without edges counts as a point). On a skeleton whose nodes lie a fraction of a
+ *  tube radius apart along its branches that is the nearest point of the whole skeleton,
+ *  except where two branches pass closer than that.
  * \param[in] graph the skeleton
  * \param[in] points the input points
- * \param[in] which the indices of the points to measure
- * \param[in] cell the grid cell of the node search (any positive size gives the same answer)
+ * \param[in] which the indices of the points to measure, or nullptr for every point
+ * \param[in] nearest per listed point its nearest node of graph (nearestNodes over the
+ *  same points, in the same order). Taken by value: its array is returned, each entry
+ *  replaced by the point's distance, so that the two are never held at once (16 bytes per
+ *  point each)
  * \param[in] threads number of threads (0: all); the result does not depend on it
- * \param[in] nearest when given, per listed point its nearest node (nearestNodes), which
- *  then is not searched again
- * \return per listed point, in the order of which, its distance; all infinite when the
- *  graph has no node */
+ * \return per listed point, in the order of which, where it lies from the skeleton */
 std::vector<SkeletonDistance>
 distancesToSkeleton(const Graph& graph,
                     const Points& points,
-                    const std::vector<int>& which,
-                    double cell,
-                    int threads,
-                    const std::vector<NearestNode>* nearest = nullptr);
+                    const std::vector<int>* which,
+                    std::vector<NearestNode> nearest,
+                    int threads);
 
 /** \brief Give a branch to every short limb of the data that the skeleton does not explain.
  *

@@ -30,6 +30,16 @@ struct NearestNode
 std::vector<NearestNode>
 nearestNodes(const Points& points, const Points& nodes, double cell, int threads);
 
+/** \brief The nearest node of each listed input point, in the order of the list: the same
+ *  search as the overload over every point (whose result, restricted to the list, it is).
+ * \param[in] which indices into points */
+std::vector<NearestNode>
+nearestNodes(const Points& points,
+             const std::vector<int>& which,
+             const Points& nodes,
+             double cell,
+             int threads);
+
 /** \brief Per point its nearest node when within that node's limit, else -1. */
 std::vector<int>
 nodesWithinLimits(const std::vector<NearestNode>& nearest, const std::vector<double>& limit);
