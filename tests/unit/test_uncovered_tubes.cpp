@@ -234,4 +234,54 @@ TEST(RecoverUncoveredTubes, LeavesATubeThatTheDataDoNotJoinToTheSkeleton)
   EXPECT_EQ(g.edges.size(), before.edges.size());
 }
 
+TEST(RecoverUncoveredTubes, AChainEndJoinsNoNodeBehindIt)
+{
+  // The frame's left side, uncovered from z = 1 to near its top corner only: below that its
+  // points belong to a node of the skeleton off the axis (a branch that wandered, as on the
+  // thinly scanned edge of a non-uniform cube), too far from the chain's lower end to join.
+  // Two nodes at the top corner: one on the left side's axis above the chain's upper end,
+  // and one beside it a little lower, which is nearer the lower end than anything ahead
+  // of it. The lower end must not join it: that edge runs back along the chain.
+  unit::Random rng(26);
+  Points q;
+  Graph g;
+  layFrame(q, g, rng);
+  // The top side's last node is the corner node, on the left side's axis (0, 0, 2).
+  const int beside = unit::addChain(g, {0.14, 0.0, 1.75}, {0.19, 0.0, 1.75}, 2);
+  const int wander = unit::addChain(g, {-0.9, 0.0, 0.5}, {-0.95, 0.0, 0.5}, 2);
+  std::vector<int> node_of = nodeOfPoint(g, q);
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const Eigen::Vector3d& p = q[j];
+    if (std::abs(p.x()) <= 1.5 * kTube && p.z() < 1.0 && node_of[j] < 0)
+      node_of[j] = wander; // the lower part of the side, the wandering branch's
+    else if (std::abs(p.x()) <= 1.5 * kTube && p.z() >= 1.0 && p.z() <= 1.85)
+      node_of[j] = -1; // the uncovered part
+  }
+  const std::vector<UncoveredCluster> clusters = uncoveredClusters(node_of, q, 0.5 * kH0);
+  ASSERT_EQ(clusters.size(), 1u);
+  ASSERT_TRUE(isStraightTube(clusters[0], kH0));
+  std::vector<double> radius(g.nodes.size(), kTube);
+  // A junction's local radius: it sees the two tubes of the corner, and reaches further.
+  radius[static_cast<std::size_t>(beside)] = radius[static_cast<std::size_t>(beside) + 1] = 0.25;
+  const unit::BruteForceSearch search(q);
+  const InsideTest inside(search);
+  const std::size_t old_nodes = g.nodes.size();
+  ASSERT_EQ(recoverUncoveredTubes(g, radius, node_of, q, inside, kH0, 0.5 * kH0), 1);
+  // The chain's nodes are the new ones; its upper end joins the corner node, and no edge
+  // links the chain to the node beside the corner.
+  const auto fresh = [&](int v) { return v >= static_cast<int>(old_nodes); };
+  int to_corner = 0, to_beside = 0;
+  for (const auto& e : g.edges) {
+    for (int k = 0; k < 2; ++k) {
+      if (!fresh(e[k]) || fresh(e[1 - k]))
+        continue;
+      const int old = e[1 - k];
+      to_corner += (g.nodes[static_cast<std::size_t>(old)] - kCorner[3]).norm() < 1e-9;
+      to_beside += old == beside || old == beside + 1;
+    }
+  }
+  EXPECT_EQ(to_corner, 1);
+  EXPECT_EQ(to_beside, 0);
+}
+
 } // namespace

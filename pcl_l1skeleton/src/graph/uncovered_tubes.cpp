@@ -162,19 +162,23 @@ recoverUncoveredTubes(Graph& g,
       continue;
     const Eigen::Vector3d a = c.centroid + c.t_min * c.axis;
     const Eigen::Vector3d b = c.centroid + c.t_max * c.axis;
-    // The node each end would join, or -1.
-    const auto joinFor = [&](const Eigen::Vector3d& end) {
+    // The node each end would join, or -1: the nearest one, unless it lies behind the end
+    // (outward is the chain's direction there). A node behind it lies back towards the
+    // chain's other end, and the edge would run back along the chain: a V, a false loop.
+    const auto joinFor = [&](const Eigen::Vector3d& end, const Eigen::Vector3d& outward) {
       grid.nearestKSearch(end, 1, idx, d2);
       if (idx.empty())
         return -1;
       const int v = joinable[static_cast<std::size_t>(idx[0])];
+      if ((g.nodes[static_cast<std::size_t>(v)] - end).dot(outward) < 0.0)
+        return -1;
       const double r = radius[static_cast<std::size_t>(v)];
       const double reach = kJoinReachRatio * h0 + kJoinRadii * r;
       if (d2[0] > reach * reach)
         return -1;
       return inside.segmentInside(end, c.tube_radius, g.nodes[static_cast<std::size_t>(v)], r) ? v : -1;
     };
-    const int join_a = joinFor(a), join_b = joinFor(b);
+    const int join_a = joinFor(a, -c.axis), join_b = joinFor(b, c.axis);
     if (join_a < 0 && join_b < 0)
       continue;
     const double length = c.t_max - c.t_min;
